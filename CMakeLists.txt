@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.18)
+project(skyleaf VERSION 0.1.0 LANGUAGES CXX)
+
+option(SKYLEAF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SKYLEAF_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(SKYLEAF_WERROR "Treat warnings as errors" OFF)
+option(SKYLEAF_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(cmake/warnings.cmake)
+
+find_package(embree 3 REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(SKYLEAF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SKYLEAF_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

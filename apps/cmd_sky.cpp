@@ -1,0 +1,50 @@
+// `skyleaf sky`: a place, a time and a sky model in; lights, a summary and sky maps out.
+#include "commands.h"
+#include "sky_options.h"
+
+#include <skyleaf/error.h>
+#include <skyleaf/sky_output.h>
+
+#include <memory>
+
+namespace skyleaf::cli {
+namespace {
+
+struct SkyArgs {
+  SkyFlags sky;
+  std::string output;
+  int map_size = 512;
+  bool quiet = false;
+};
+
+void run_sky(const SkyArgs& a, std::ostream& out) {
+  SkyConditions conditions;
+  DiscretizeOptions options;
+  resolve_sky_flags(a.sky, conditions, options);
+  if (a.map_size < 16 || a.map_size > 8192)
+    throw InputError("--map-size " + std::to_string(a.map_size) + " is outside [16, 8192] pixels");
+  const Sky sky = make_sky(conditions, options);  // all input errors surface before any file is written
+  const std::vector<std::string> files = write_sky_outputs(sky, a.output, a.map_size);
+  if (a.quiet) return;
+  const SkyBudget& b = sky.budget;
+  out << "skyleaf sky: " << sky.lights.size() << " lights (" << b.faces - b.faces_dark << " sky, " << b.sun_lights
+      << " sun, " << (b.ground_excitance > 0.0 ? 1 : 0) << " ground) from " << conditions.model.name() << ", p = "
+      << b.faces << "\n"
+      << "  horizontal irradiance of the sky lights " << b.lights_horizontal << " vs exact " << b.exact_horizontal
+      << (conditions.relative ? " Lz" : " W/m2") << " (relative difference " << b.relative_difference << ")\n";
+  for (const std::string& f : files) out << "  wrote " << f << "\n";
+}
+
+}  // namespace
+
+void add_sky_command(CLI::App& app, Command& command) {
+  auto args = std::make_shared<SkyArgs>();
+  CLI::App* sub = app.add_subcommand("sky", "discretize a sky into parallel lights; write lights, summary and maps");
+  add_sky_flags(*sub, args->sky);
+  sub->add_option("-o,--output", args->output, "output directory")->required();
+  sub->add_option("--map-size", args->map_size, "sky map width and height, pixels (default 512)");
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
+  sub->callback([args, &command] { command.action = [args](std::ostream& out, std::ostream&) { run_sky(*args, out); }; });
+}
+
+}  // namespace skyleaf::cli

@@ -1,0 +1,83 @@
+#include "sky_options.h"
+
+#include <skyleaf/error.h>
+
+namespace skyleaf::cli {
+
+void add_sky_flags(CLI::App& app, SkyFlags& f) {
+  const std::string place = "Place";
+  app.add_option("--lat", f.latitude_deg, "latitude, degrees north (default: 51.97, Wageningen)")->group(place);
+  app.add_option("--lon", f.longitude_deg, "longitude, degrees east (default: 5.67)")->group(place);
+  app.add_option("--elevation", f.elevation_m, "elevation above sea level, m")->group(place);
+  app.add_option("--pressure", f.pressure_mbar, "air pressure, mbar (default: from the elevation)")->group(place);
+  app.add_option("--temperature", f.temperature_c, "air temperature for refraction, degrees C")->group(place);
+
+  const std::string time = "Time (default: the whole UTC day 2026-06-21)";
+  app.add_option("--at", f.at, "one instant, ISO 8601 (UTC unless an offset is given)")->group(time);
+  app.add_option("--from", f.from, "start of a span, ISO 8601")->group(time);
+  app.add_option("--to", f.to, "end of a span, ISO 8601")->group(time);
+  app.add_option("--steps", f.steps, "time steps over a span (midpoint rule)")->group(time);
+  app.add_option("--sun-zenith", f.sun_zenith_deg, "a fixed sun: zenith angle, degrees")->group(time);
+  app.add_option("--sun-azimuth", f.sun_azimuth_deg, "a fixed sun: azimuth clockwise from north, degrees")->group(time);
+
+  const std::string sky = "Sky";
+  app.add_option("--model", f.model,
+                 "uniform, paper-clear, paper-overcast, cie:1 … cie:15, cie-clear (= cie:12), cie-overcast (= cie:1)")
+      ->group(sky);
+  app.add_flag("--relative", f.relative, "the paper's relative mode: Lz = 1, no sun disk, units of Lz")->group(sky);
+  app.add_option("--dhi", f.dhi_w_m2, "diffuse horizontal irradiance for an instant, W/m2")->group(sky);
+  app.add_option("--dni", f.dni_w_m2, "direct normal irradiance for an instant, W/m2")->group(sky);
+  app.add_option("--aod380", f.clear_sky.aod_380nm, "clear-sky model: aerosol optical depth at 380 nm")->group(sky);
+  app.add_option("--aod500", f.clear_sky.aod_500nm, "clear-sky model: aerosol optical depth at 500 nm")->group(sky);
+  app.add_option("--water", f.clear_sky.precipitable_water_cm, "clear-sky model: precipitable water, cm")->group(sky);
+  app.add_option("--ozone", f.clear_sky.ozone_cm, "clear-sky model: ozone column, cm")->group(sky);
+
+  const std::string lights = "Lights";
+  app.add_option("--lights,-p", f.discretize.lights, "sky lights p = 4, 16, 64, 256, …, 65536")->group(lights);
+  app.add_option("--excitance", f.excitance, "moment (default), corners or paper (eq. 7 literal)")->group(lights);
+  app.add_option("--ground", f.ground, "physical (default: b x global horizontal), paper (eq. 9) or none")
+      ->group(lights);
+  app.add_option("--albedo", f.discretize.albedo, "ground albedo b in [0, 1] (default 0.2)")->group(lights);
+  app.add_option("--sun-merge", f.discretize.sun_merge_deg,
+                 "sun positions closer than this merge into one light, degrees (default 0.25)")
+      ->group(lights);
+}
+
+void resolve_sky_flags(const SkyFlags& f, SkyConditions& c, DiscretizeOptions& o) {
+  c = SkyConditions{};
+  c.model = parse_sky_model(f.model);
+  c.relative = f.relative;
+  c.site = {f.latitude_deg, f.longitude_deg, f.elevation_m};
+  c.atmosphere = {f.pressure_mbar, f.temperature_c};
+  c.dhi_w_m2 = f.dhi_w_m2;
+  c.dni_w_m2 = f.dni_w_m2;
+  c.clear_sky = f.clear_sky;
+  c.steps = f.steps;
+
+  const bool fixed = f.sun_zenith_deg || f.sun_azimuth_deg;
+  const bool span = !f.from.empty() || !f.to.empty();
+  if (fixed && (span || !f.at.empty()))
+    throw InputError("--sun-zenith/--sun-azimuth fix the sun; they cannot be combined with --at, --from or --to");
+  if (!f.at.empty() && span) throw InputError("--at names one instant; it cannot be combined with --from/--to");
+  if (span && (f.from.empty() || f.to.empty())) throw InputError("a span needs both --from and --to");
+  if (fixed) {
+    if (!f.sun_zenith_deg) throw InputError("--sun-azimuth needs --sun-zenith");
+    c.timing = SunTiming::kFixed;
+    c.sun_zenith_rad = deg_to_rad(*f.sun_zenith_deg);
+    c.sun_azimuth_rad = deg_to_rad(f.sun_azimuth_deg.value_or(180.0));
+  } else if (!f.at.empty()) {
+    c.timing = SunTiming::kInstant;
+    c.at = parse_utc_time(f.at);
+  } else {
+    c.timing = SunTiming::kSpan;
+    c.from = parse_utc_time(span ? f.from : kDefaultFrom);
+    c.to = parse_utc_time(span ? f.to : kDefaultTo);
+  }
+  o = f.discretize;
+  o.rule = parse_excitance_rule(f.excitance);
+  o.ground = parse_ground_rule(f.ground);
+  validate(c);
+  validate(o);
+}
+
+}  // namespace skyleaf::cli

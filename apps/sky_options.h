@@ -1,0 +1,43 @@
+#pragma once
+/// The sky flags that `skyleaf sky` and every command computing a sky inline share:
+/// place, time, model and discretization.
+#include <skyleaf/sky.h>
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace skyleaf::cli {
+
+/// The flags as given (strings and optionals, so that conflicts can be named).
+struct SkyFlags {
+  double latitude_deg = 51.97;   // Wageningen, NL: the default place
+  double longitude_deg = 5.67;
+  double elevation_m = 0.0;
+  double pressure_mbar = 0.0;
+  double temperature_c = 12.0;
+  std::string at, from, to;
+  int steps = 100;
+  std::optional<double> sun_zenith_deg, sun_azimuth_deg;
+  std::string model = "cie:12";
+  bool relative = false;
+  std::optional<double> dhi_w_m2, dni_w_m2;
+  BirdAtmosphere clear_sky;
+  DiscretizeOptions discretize;
+  std::string excitance = "moment";
+  std::string ground = "physical";
+};
+
+/// The default span when no time is given: the summer solstice 2026, a whole UTC day.
+inline constexpr const char* kDefaultFrom = "2026-06-21T00:00:00Z";
+inline constexpr const char* kDefaultTo = "2026-06-22T00:00:00Z";
+
+/// Registers the flags on `app`, bound to `flags`.
+void add_sky_flags(CLI::App& app, SkyFlags& flags);
+
+/// Turns the parsed flags into the library's inputs. Throws InputError for conflicts
+/// (a fixed sun with a date, --from without --to, …) and unparsable values.
+void resolve_sky_flags(const SkyFlags& flags, SkyConditions& conditions, DiscretizeOptions& options);
+
+}  // namespace skyleaf::cli

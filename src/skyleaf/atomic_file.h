@@ -1,0 +1,21 @@
+#pragma once
+/// Atomic output: every file skyleaf writes goes to a temporary name in the same
+/// directory and is renamed into place, so a killed job leaves no half file.
+#include <functional>
+#include <string>
+
+namespace skyleaf {
+
+/// Calls `write(temporary_path)`, which must create the file at that path, then
+/// fsyncs and renames it to `path`. On any exception the temporary is removed and
+/// the exception propagates. Throws IoError when the rename fails.
+void write_file_atomically(const std::string& path,
+                           const std::function<void(const std::string& temporary_path)>& write);
+
+/// Writes `contents` to `path` atomically. Throws IoError on failure.
+void write_text_atomically(const std::string& path, const std::string& contents);
+
+/// Creates `dir` and its parents if missing. Throws IoError on failure.
+void make_directories(const std::string& dir);
+
+}  // namespace skyleaf

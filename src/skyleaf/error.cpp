@@ -1,0 +1,12 @@
+#include "skyleaf/error.h"
+
+namespace skyleaf::detail {
+
+void check_failed(const char* file, int line, const char* condition, const std::string& message) {
+  std::ostringstream os;
+  os << "internal error at " << file << ":" << line << ": check failed: " << condition;
+  if (!message.empty()) os << " (" << message << ")";
+  throw std::logic_error(os.str());
+}
+
+}  // namespace skyleaf::detail

@@ -1,0 +1,115 @@
+#include "skyleaf/sky_timeline.h"
+
+#include "skyleaf/error.h"
+#include "skyleaf/hemisphere_integral.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace skyleaf {
+namespace {
+
+int day_of_year(UtcTime t) {
+  const CivilTime c = to_civil(t);
+  const UtcTime jan1 = from_civil({c.year, 1, 1, 0, 0, 0.0});
+  return 1 + static_cast<int>(std::floor((t.unix_seconds - jan1.unix_seconds) / 86400.0));
+}
+
+double pressure_pa(const SkyConditions& c) {
+  const double mbar = c.atmosphere.pressure_mbar > 0.0 ? c.atmosphere.pressure_mbar
+                                                       : pressure_from_elevation_mbar(c.site.elevation_m);
+  return 100.0 * mbar;
+}
+
+// Fills irradiances and the radiance scale of an instant whose sun is known.
+void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2, bool always_lit) {
+  const bool day = s.sun_zenith_rad < kHalfPi;
+  if (c.relative) {
+    if (!day && !always_lit) return;
+    s.radiance_scale = 1.0;
+  } else {
+    if (c.dhi_w_m2 || c.dni_w_m2) {
+      s.dhi_w_m2 = c.dhi_w_m2.value_or(0.0);
+      s.dni_w_m2 = c.dni_w_m2.value_or(0.0);
+      if (s.dni_w_m2 > 0.0 && !day)
+        throw InputError("--dni " + std::to_string(s.dni_w_m2) + " W/m2 given with the sun below the horizon (zenith " +
+                         std::to_string(rad_to_deg(s.sun_zenith_rad)) + " degrees)");
+    } else {
+      const ClearSkyIrradiance irr = bird_clear_sky(s.sun_zenith_rad, pressure_pa(c), dni_extra_w_m2, c.clear_sky);
+      s.dhi_w_m2 = irr.dhi_w_m2;
+      s.dni_w_m2 = irr.dni_w_m2;
+    }
+    if (s.dhi_w_m2 <= 0.0) return;
+  }
+  const SkyModel& model = c.model;
+  const Vec3 sun = s.sun;
+  s.relative_horizontal =
+      horizontal_integral([&](const Vec3& d) { return model.relative_radiance(d, sun); }, sun);
+  SKYLEAF_CHECK_MSG(s.relative_horizontal > 0.0 && std::isfinite(s.relative_horizontal),
+                    "relative horizontal integral " << s.relative_horizontal);
+  s.radiance_scale = c.relative ? 1.0 : s.dhi_w_m2 / s.relative_horizontal;
+}
+
+void place_sun(const SkyConditions& c, SkyInstant& s) {
+  const SolarPosition pos = solar_position(c.site, s.time, c.atmosphere);
+  s.sun_zenith_rad = pos.zenith_rad;
+  s.sun_azimuth_rad = pos.azimuth_rad;
+  s.sun = direction_from_zenith_azimuth(pos.zenith_rad, pos.azimuth_rad);
+}
+
+}  // namespace
+
+std::vector<SkyInstant> sky_timeline(const SkyConditions& c) {
+  validate(c);
+  std::vector<SkyInstant> out;
+  switch (c.timing) {
+    case SunTiming::kFixed: {
+      SkyInstant s;
+      s.sun_zenith_rad = c.sun_zenith_rad;
+      s.sun_azimuth_rad = std::fmod(std::fmod(c.sun_azimuth_rad, kTwoPi) + kTwoPi, kTwoPi);
+      s.sun = direction_from_zenith_azimuth(s.sun_zenith_rad, s.sun_azimuth_rad);
+      light_instant(c, s, 1367.0, /*always_lit=*/true);  // no date: the mean solar constant
+      out.push_back(s);
+      break;
+    }
+    case SunTiming::kInstant: {
+      SkyInstant s;
+      s.has_time = true;
+      s.time = c.at;
+      place_sun(c, s);
+      light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(c.at)), false);
+      out.push_back(s);
+      break;
+    }
+    case SunTiming::kSpan: {
+      out.resize(static_cast<std::size_t>(c.steps));
+      const double dt = (c.to.unix_seconds - c.from.unix_seconds) / c.steps;
+      tbb::parallel_for(0, c.steps, [&](int i) {
+        SkyInstant& s = out[static_cast<std::size_t>(i)];
+        s.has_time = true;
+        s.time.unix_seconds = c.from.unix_seconds + (i + 0.5) * dt;  // midpoint rule
+        s.weight = 1.0 / c.steps;
+        place_sun(c, s);
+        light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(s.time)), false);
+      });
+      break;
+    }
+  }
+  return out;
+}
+
+SkyRadiance averaged_radiance(const SkyModel& model, const std::vector<SkyInstant>& instants) {
+  std::vector<SunTerm> terms;
+  for (const SkyInstant& s : instants)
+    if (s.radiance_scale > 0.0) terms.push_back(SkyRadiance::term(model, s.sun, s.weight * s.radiance_scale));
+  return SkyRadiance(model, terms);
+}
+
+double exact_diffuse_horizontal(const std::vector<SkyInstant>& instants) {
+  double sum = 0.0;
+  for (const SkyInstant& s : instants) sum += s.weight * s.radiance_scale * s.relative_horizontal;
+  return sum;
+}
+
+}  // namespace skyleaf

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB SKYLEAF_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(skyleaf_tests ${SKYLEAF_TESTS})
+target_link_libraries(skyleaf_tests PRIVATE skyleaf skyleaf_cli skyleaf_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+target_compile_definitions(skyleaf_tests PRIVATE
+  SKYLEAF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SKYLEAF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  SKYLEAF_BINARY="$<TARGET_FILE:skyleaf_app>")
+add_dependencies(skyleaf_tests skyleaf_app)
+gtest_discover_tests(skyleaf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
