@@ -17,6 +17,7 @@ void add_sky_flags(CLI::App& app, SkyFlags& f) {
   app.add_option("--from", f.from, "start of a span, ISO 8601")->group(time);
   app.add_option("--to", f.to, "end of a span, ISO 8601")->group(time);
   app.add_option("--steps", f.steps, "time steps over a span (midpoint rule)")->group(time);
+  app.add_option("--time-rule", f.time_rule, "midpoint (default) or left (the paper's loop)")->group(time);
   app.add_option("--sun-zenith", f.sun_zenith_deg, "a fixed sun: zenith angle, degrees")->group(time);
   app.add_option("--sun-azimuth", f.sun_azimuth_deg, "a fixed sun: azimuth clockwise from north, degrees")->group(time);
 
@@ -53,6 +54,7 @@ void resolve_sky_flags(const SkyFlags& f, SkyConditions& c, DiscretizeOptions& o
   c.dni_w_m2 = f.dni_w_m2;
   c.clear_sky = f.clear_sky;
   c.steps = f.steps;
+  c.time_rule = parse_time_rule(f.time_rule);
 
   const bool fixed = f.sun_zenith_deg || f.sun_azimuth_deg;
   const bool span = !f.from.empty() || !f.to.empty();

@@ -19,6 +19,7 @@ struct SkyFlags {
   double temperature_c = 12.0;
   std::string at, from, to;
   int steps = 100;
+  std::string time_rule = "midpoint";
   std::optional<double> sun_zenith_deg, sun_azimuth_deg;
   std::string model = "cie:12";
   bool relative = false;

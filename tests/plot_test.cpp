@@ -105,6 +105,19 @@ TEST(Plot, LogAxesSkipNonPositiveValues) {
   EXPECT_EQ(skipped, 3u);
 }
 
+TEST(Plot, ExtremeMagnitudesDoNotOverflow) {
+  std::size_t skipped = 0;
+  PlotSeries s{"extreme", {-1e300, 1e300, 1e308, 5e-324}, {1e300, -1e300, 1.0, 1.0},
+               palette_color(6)};
+  EXPECT_NO_THROW(render_plot({s}, PlotStyle{}, &skipped));
+  EXPECT_EQ(skipped, 1u);  // 1e308
+  PlotStyle log;
+  log.log_x = log.log_y = true;
+  PlotSeries t{"tiny", {1e-300, 1e300, 5e-324}, {1e-300, 1e300, 1.0}, palette_color(6)};
+  EXPECT_NO_THROW(render_plot({t}, log, &skipped));
+  EXPECT_EQ(skipped, 1u);  // the denormal
+}
+
 TEST(Plot, ConstantDataRenders) {
   PlotSeries s{"constant", {2, 2, 2}, {5, 5, 5}, palette_color(4)};
   s.lines = true;

@@ -4,6 +4,7 @@
 #include "skyleaf/colormap.h"
 #include "skyleaf/error.h"
 #include "skyleaf/png_io.h"
+#include "skyleaf/rgb_image.h"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +69,7 @@ TEST(ScalarMap, MaskedPixelsAreDarkGrey) {
   FloatImage values = gradient(4, 4);
   std::vector<std::uint8_t> mask(16, 1);
   mask[0] = 0;
-  values.at(1, 0) = std::numeric_limits<float>::quiet_NaN();  // never written, but never drawn either
+  values.at(1, 0) = std::numeric_limits<float>::quiet_NaN();  // not a value: never drawn
   const RgbImage image = render_scalar_map(values, mask, ScalarMapStyle{});
   const int zoom = 16;  // magnification is capped at 16
   EXPECT_EQ(image.get(kMapX, kMapYWithoutTitle), kNoValue);
@@ -147,6 +148,29 @@ TEST(ScalarMap, BadLimitsThrowInputError) {
   ScalarMapStyle infinite;
   infinite.max_value = std::numeric_limits<double>::infinity();
   EXPECT_THROW(render_scalar_map(values, {}, infinite), InputError);
+  ScalarMapStyle huge;
+  huge.min_value = -1e308;
+  huge.max_value = 1e308;
+  EXPECT_THROW(render_scalar_map(values, {}, huge), InputError);
+  ScalarMapStyle too_close;
+  too_close.min_value = 1.0;
+  too_close.max_value = 1.0 + 1e-12;
+  EXPECT_THROW(render_scalar_map(values, {}, too_close), InputError);
+}
+
+TEST(ScalarMap, LongTitleAndUnitsStayInside) {
+  ScalarMapStyle style;
+  style.title = "radiance-equivalent E_k / Omega_k of each sky light, Perez, p = 145";
+  style.units = "Lz (relative to the zenith radiance)";
+  const RgbImage image = render_scalar_map(gradient(10, 10), {}, style);
+  EXPECT_GE(image.width, text_width(style.title, 2) + 32);
+  // The units do not fit upright beside a 200-pixel bar, so they go below it:
+  // the bottom rows hold ink.
+  bool ink_low = false;
+  for (int y = image.height - 40; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) ink_low |= image.get(x, y) == Rgb{20, 20, 20};
+  EXPECT_TRUE(ink_low);
+  write_png(output_dir() + "/long_labels.png", image);
 }
 
 TEST(ScalarMap, WideLogRangeWritesPng) {

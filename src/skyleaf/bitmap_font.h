@@ -153,8 +153,8 @@ constexpr Glyph parse(const char* picture, bool monospace) {
     }
     if (row >= kRows || col >= kColumns) throw "glyph too large";
     if (*p == '#') {
-      g.rows[static_cast<std::size_t>(row)] =
-          static_cast<std::uint8_t>(g.rows[static_cast<std::size_t>(row)] | (1u << (kColumns - 1 - col)));
+      auto& bits = g.rows[static_cast<std::size_t>(row)];
+      bits = static_cast<std::uint8_t>(bits | (1u << (kColumns - 1 - col)));
     } else if (*p != '.') {
       throw "glyph pictures use only '#', '.' and ' '";
     }

@@ -66,7 +66,8 @@ void write_exr(const std::string& path, const FloatImage& image, const ExrMetada
   const std::vector<std::string> names = channel_names(image.channels);
   const auto channels = static_cast<std::size_t>(image.channels);
   const auto width = static_cast<std::size_t>(image.width);
-  SKYLEAF_CHECK_MSG(image.pixels.size() == width * static_cast<std::size_t>(image.height) * channels,
+  const std::size_t expected = width * static_cast<std::size_t>(image.height) * channels;
+  SKYLEAF_CHECK_MSG(image.pixels.size() == expected,
                     "FloatImage holds " << image.pixels.size() << " values for " << image.width
                                         << "x" << image.height << "x" << image.channels);
   // No output of skyleaf ever holds NaN or Inf: such a value is an upstream bug,

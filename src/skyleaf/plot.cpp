@@ -19,8 +19,8 @@ constexpr Rgb kLegendBorder{170, 170, 170};
 constexpr int kTextScale = 2;   // labels and ticks: 14-pixel capitals
 constexpr int kTickLength = 6;  // pixels outside the frame
 constexpr double kMarkerRadius = 3.5;
-// Beyond this magnitude a span of two values could overflow; such points are
-// treated like non-finite ones.
+// Beyond this magnitude (or below its inverse on a log axis) a span of two
+// values could overflow; such points are treated like non-finite ones.
 constexpr double kMaxMagnitude = 1e300;
 
 std::string printf_string(const char* format, int decimals, double v) {
@@ -51,25 +51,20 @@ std::vector<AxisTick> label_linear(double lo, double hi, double step, bool half_
   const double magnitude = std::max(std::fabs(lo), std::fabs(hi));
   const bool scientific = magnitude >= 1e6 || magnitude < 1e-3;
   const int extra = half_step ? 1 : 0;  // 2.5 × 10^k needs one more digit than 10^k
+  const int fixed_decimals = std::max(0, -floor_log10(step) + extra);
+  const int scientific_decimals = std::max(0, floor_log10(magnitude) - floor_log10(step) + extra);
   std::vector<AxisTick> ticks;
   for (double i = first; i <= last && ticks.size() < 100; i += 1.0) {
     double v = i * step;
     if (std::fabs(v) < step * 1e-9) v = 0.0;  // no "-0.00"
     AxisTick tick;
     tick.value = v;
-    if (v == 0.0) {
-      tick.label = "0";
-    } else if (scientific) {
-      tick.label = format_scientific(v, std::max(0, floor_log10(magnitude) - floor_log10(step) + extra));
-    } else {
-      tick.label = printf_string("%.*f", std::max(0, -floor_log10(step) + extra), v);
-    }
+    if (scientific)
+      tick.label = v == 0.0 ? "0" : format_scientific(v, scientific_decimals);
+    else
+      tick.label = printf_string("%.*f", fixed_decimals, v);  // "0.00" beside "0.25"
     ticks.push_back(tick);
   }
-  // One shared "0" looks wrong beside "0.25"; give it the others' decimals.
-  if (!scientific && ticks.size() > 1)
-    for (AxisTick& t : ticks)
-      if (t.value == 0.0) t.label = printf_string("%.*f", std::max(0, -floor_log10(step) + extra), 0.0);
   return ticks;
 }
 
@@ -125,11 +120,16 @@ Axis make_axis(const Range& r, bool log) {
     a.lo -= 0.04 * span;  // keeps markers off the frame
     a.hi += 0.04 * span;
   }
+  if (log) {  // 10^lo must stay a normal double for the tick chooser
+    a.lo = std::max(a.lo, -305.0);
+    a.hi = std::min(a.hi, 305.0);
+  }
   return a;
 }
 
 bool drawable(double v, bool log) {
-  return std::isfinite(v) && std::fabs(v) <= kMaxMagnitude && (!log || v > 0.0);
+  if (log) return v >= 1.0 / kMaxMagnitude && v <= kMaxMagnitude;  // false for NaN
+  return std::fabs(v) <= kMaxMagnitude;                            // false for NaN and ±inf
 }
 
 }  // namespace
@@ -171,16 +171,22 @@ std::vector<AxisTick> log_ticks(double lo, double hi, int target_count) {
   std::vector<AxisTick> ticks;
   if (d1 - d0 + 1 >= 3) {
     // Powers of ten, every stride-th one (aligned to multiples of stride).
-    const int stride = std::max(1, static_cast<int>(std::ceil((d1 - d0 + 1) / double(target_count))));
+    const int decades = d1 - d0 + 1;
+    const int stride = std::max(1, static_cast<int>(std::ceil(decades / double(target_count))));
     const int start = static_cast<int>(std::ceil(d0 / double(stride))) * stride;
-    for (int d = start; d <= d1; d += stride) ticks.push_back({std::pow(10.0, d), label_log(std::pow(10.0, d))});
+    for (int d = start; d <= d1; d += stride) {
+      const double v = std::pow(10.0, d);
+      ticks.push_back({v, label_log(v)});
+    }
     return ticks;
   }
   // Less than three decades: 1-2-5 steps, then every integer mantissa.
-  for (const auto& mantissas : {std::vector<int>{1, 2, 5}, std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+  const std::vector<int> one_two_five = {1, 2, 5};
+  const std::vector<int> all_digits = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  for (const std::vector<int>* mantissas : {&one_two_five, &all_digits}) {
     ticks.clear();
-    for (int d = static_cast<int>(std::floor(l0)) ; d <= static_cast<int>(std::floor(l1)); ++d)
-      for (const int m : mantissas) {
+    for (int d = static_cast<int>(std::floor(l0)); d <= static_cast<int>(std::floor(l1)); ++d)
+      for (const int m : *mantissas) {
         const double v = m * std::pow(10.0, d);
         if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) ticks.push_back({v, label_log(v)});
       }
@@ -235,9 +241,11 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
   const int py1 = std::max(py0 + 20, h - bottom);
   const std::vector<AxisTick> y_ticks = ya.ticks(std::clamp((py1 - py0) / 80, 3, 10));
   int y_label_width = 0;
-  for (const AxisTick& t : y_ticks) y_label_width = std::max(y_label_width, text_width(t.label, kTextScale));
+  for (const AxisTick& t : y_ticks)
+    y_label_width = std::max(y_label_width, text_width(t.label, kTextScale));
   const int y_title_x = 12;
-  const int px0 = y_title_x + (style.y_label.empty() ? 0 : line + 12) + y_label_width + kTickLength + 6;
+  const int px0 =
+      y_title_x + (style.y_label.empty() ? 0 : line + 12) + y_label_width + kTickLength + 6;
   const std::vector<AxisTick> x_ticks = xa.ticks(std::clamp((w - px0 - 24) / 110, 3, 10));
   const int last_half = x_ticks.empty() ? 0 : text_width(x_ticks.back().label, kTextScale) / 2;
   const int px1 = std::max(px0 + 20, w - std::max(24, last_half + 6));
@@ -312,14 +320,17 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
     draw_text(image, (px0 + px1) / 2 - text_width(style.x_label, kTextScale) / 2,
               py1 + kTickLength + 6 + line + 10, style.x_label, kInk, kTextScale);
   if (!style.y_label.empty())
-    draw_text_vertical(image, y_title_x, (py0 + py1) / 2 - text_width(style.y_label, kTextScale) / 2,
-                       style.y_label, kInk, kTextScale);
+    draw_text_vertical(image, y_title_x,
+                       (py0 + py1) / 2 - text_width(style.y_label, kTextScale) / 2, style.y_label,
+                       kInk, kTextScale);
   if (!style.title.empty())
     draw_text(image, w / 2 - text_width(style.title, title_scale) / 2, 12, style.title, kInk,
               title_scale);
   if (skipped > 0) {
+    const std::string why =
+        style.log_x || style.log_y ? "not finite, or <= 0 on a log axis" : "not finite";
     const std::string note = std::to_string(skipped) + (skipped == 1 ? " point" : " points") +
-                             " not drawn (not finite" + (style.log_x || style.log_y ? ", or <= 0 on a log axis)" : ")");
+                             " not drawn (" + why + ")";
     draw_text(image, w - 12 - text_width(note, kTextScale), note_y, note, kMuted, kTextScale);
   }
 
@@ -336,15 +347,19 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
   if (!entries.empty()) {
     const int row = text_line_height(kTextScale);
     int label_width = 0;
-    for (const Entry& e : entries) label_width = std::max(label_width, text_width(e.label, kTextScale));
+    for (const Entry& e : entries)
+      label_width = std::max(label_width, text_width(e.label, kTextScale));
     const int box_w = 10 + 30 + 8 + label_width + 10;
     const int box_h = static_cast<int>(entries.size()) * row + 10;
-    int lx = px0 + 12;
-    int ly = py0 + 12;
+    const int left = px0 + 12;
+    const int right = px1 - 12 - box_w;
+    const int upper = py0 + 12;
+    const int lower = py1 - 12 - box_h;
+    int lx = left;
+    int ly = upper;
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
-    for (const auto& [cx, cy] : {std::pair{px0 + 12, py0 + 12}, std::pair{px1 - 12 - box_w, py0 + 12},
-                                 std::pair{px1 - 12 - box_w, py1 - 12 - box_h},
-                                 std::pair{px0 + 12, py1 - 12 - box_h}}) {
+    for (const auto& [cx, cy] : {std::pair{left, upper}, std::pair{right, upper},
+                                 std::pair{right, lower}, std::pair{left, lower}}) {
       const int margin = static_cast<int>(std::ceil(kMarkerRadius));
       std::size_t hidden = 0;
       for (const auto& [x, y] : drawn)

@@ -11,7 +11,9 @@
 namespace skyleaf {
 
 /// One data series. `x` and `y` must have the same length (a mismatch is a bug).
-/// Points that are not finite, or not > 0 on a logarithmic axis, are skipped.
+/// Points that are not finite, or not > 0 on a logarithmic axis, are skipped; so
+/// are the absurd magnitudes beyond 1e300 (below 1e-300 on a log axis), whose
+/// ranges would overflow.
 struct PlotSeries {
   std::string label;      ///< legend text; empty = not in the legend
   std::vector<double> x;  ///< abscissae, in the units of PlotStyle::x_label

@@ -147,7 +147,7 @@ std::uint32_t next_codepoint(const std::string& text, std::size_t& i) {
 int glyph_advance(const bitmap_font::Glyph& g) { return g.right - g.left + 2; }
 
 // Lays out text and calls ink(u, v) for each lit font pixel, in font pixels from
-// the top-left of the text box (u along the line, v down); returns nothing.
+// the top-left of the text box (u along the line, v down).
 template <class Ink>
 void layout_text(const std::string& text, Ink ink) {
   int u = 0;

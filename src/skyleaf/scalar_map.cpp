@@ -48,9 +48,12 @@ std::string describe(double v) {
 
 void check_limit(const char* name, double v, bool log) {
   if (std::isnan(v)) return;  // from the data
-  if (!std::isfinite(v)) throw InputError(std::string("scalar map ") + name + " is " + describe(v));
+  // Beyond ±1e300 the span of the scale could overflow.
+  if (!(std::fabs(v) <= 1e300))
+    throw InputError(std::string("scalar map ") + name + " is " + describe(v));
   if (log && v <= 0.0)
-    throw InputError(std::string("log-scale scalar map needs ") + name + " > 0, got " + describe(v));
+    throw InputError(std::string("log-scale scalar map needs ") + name + " > 0, got " +
+                     describe(v));
 }
 
 // Picks the colour range: the given limits, else the data's; then widens an
@@ -60,9 +63,12 @@ Scale choose_scale(const ScalarMapStyle& style, double data_lo, double data_hi, 
   check_limit("max_value", style.max_value, style.log_scale);
   const bool fixed_lo = !std::isnan(style.min_value);
   const bool fixed_hi = !std::isnan(style.max_value);
-  if (fixed_lo && fixed_hi && !(style.min_value < style.max_value))
+  // Limits closer than a billionth apart would give ticks that cannot be labelled.
+  if (fixed_lo && fixed_hi &&
+      !(style.max_value - style.min_value >
+        1e-9 * std::max(std::fabs(style.min_value), std::fabs(style.max_value))))
     throw InputError("scalar map min_value " + describe(style.min_value) +
-                     " is not below max_value " + describe(style.max_value));
+                     " is not clearly below max_value " + describe(style.max_value));
   Scale s;
   s.log = style.log_scale;
   if (s.log) {
@@ -136,9 +142,11 @@ RgbImage render_scalar_map(const FloatImage& values, const std::vector<std::uint
   const std::vector<AxisTick> ticks =
       scale.log ? log_ticks(scale.lo, scale.hi, 5) : linear_ticks(scale.lo, scale.hi, 5);
   int label_width = 0;
-  for (const AxisTick& t : ticks) label_width = std::max(label_width, text_width(t.label, kTextScale));
+  for (const AxisTick& t : ticks)
+    label_width = std::max(label_width, text_width(t.label, kTextScale));
 
-  // Layout: title; map | bar | tick labels | units; note under the map.
+  // Layout: title; map | bar | tick labels | units (upright beside the bar when
+  // they fit its height); then footer lines: the note, and units too long to fit.
   const int longer = std::max(values.width, values.height);
   const int zoom = longer == 0 ? 1 : std::clamp(kTargetSide / longer, 1, 16);
   const int map_w = values.width * zoom;
@@ -149,10 +157,16 @@ RgbImage render_scalar_map(const FloatImage& values, const std::vector<std::uint
   const int bar_x = kPad + map_w + (map_w > 0 ? 24 : 0);
   const int label_x = bar_x + kBarWidth + kTickLength + 6;
   const int units_x = label_x + label_width + 14;
-  int width = units_x + (style.units.empty() ? 0 : line) + kPad;
+  const bool units_beside = text_width(style.units, kTextScale) <= bar_h;
+  std::vector<std::string> footer;
+  if (!note.empty()) footer.push_back(note);
+  if (!units_beside) footer.push_back("units: " + style.units);
+  int width = units_x + (style.units.empty() || !units_beside ? 0 : line) + kPad;
   width = std::max(width, 2 * kPad + text_width(style.title, kTextScale));
-  width = std::max(width, 2 * kPad + text_width(note, kTextScale));
-  const int height = top + bar_h + kPad + (note.empty() ? 0 : line + 10) + 4;
+  for (const std::string& f : footer) width = std::max(width, 2 * kPad + text_width(f, kTextScale));
+  const int footer_y = top + bar_h + 10;
+  const int height =
+      top + bar_h + kPad + static_cast<int>(footer.size()) * text_line_height(kTextScale) + 4;
 
   RgbImage image = make_rgb_image(width, height, kWhite);
   if (!style.title.empty())
@@ -174,15 +188,17 @@ RgbImage render_scalar_map(const FloatImage& values, const std::vector<std::uint
   }
   draw_rect(image, bar_x - 1, top - 1, kBarWidth + 2, bar_h + 2, kInk);
   for (const AxisTick& t : ticks) {
-    const int y = top + static_cast<int>(std::lround((1.0 - scale.fraction(t.value)) * (bar_h - 1)));
+    const double from_top = (1.0 - scale.fraction(t.value)) * (bar_h - 1);
+    const int y = top + static_cast<int>(std::lround(from_top));
     draw_line(image, bar_x + kBarWidth, y, bar_x + kBarWidth + kTickLength, y, kInk);
     draw_text(image, label_x, y - 7 * kTextScale / 2, t.label, kInk, kTextScale);
   }
-  if (!style.units.empty())
+  if (!style.units.empty() && units_beside)
     draw_text_vertical(image, units_x, top + bar_h / 2 - text_width(style.units, kTextScale) / 2,
                        style.units, kInk, kTextScale);
-  if (!note.empty())
-    draw_text(image, kPad, top + bar_h + 10, note, kMuted, kTextScale);
+  for (std::size_t i = 0; i < footer.size(); ++i)
+    draw_text(image, kPad, footer_y + static_cast<int>(i) * text_line_height(kTextScale), footer[i],
+              footer[i] == note ? kMuted : kInk, kTextScale);
   return image;
 }
 

@@ -15,7 +15,7 @@ namespace skyleaf {
 /// How to colour and label a scalar map.
 struct ScalarMapStyle {
   std::string title;       ///< drawn centred on top; empty = none
-  std::string units;       ///< beside the colour bar, e.g. "W/m²"; empty = none
+  std::string units;       ///< beside the colour bar (below it if too long), e.g. "W/m²"
   bool log_scale = false;  ///< colour by log10 of the value; values ≤ 0 get the lowest colour
   /// Value of the lowest colour, in the field's units; NaN = the smallest value
   /// present (the smallest positive one on a log scale). Must be > 0 on a log scale.

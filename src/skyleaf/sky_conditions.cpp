@@ -20,6 +20,14 @@ std::string num(double v) {
 
 }  // namespace
 
+const char* time_rule_name(TimeRule r) { return r == TimeRule::kMidpoint ? "midpoint" : "left"; }
+
+TimeRule parse_time_rule(const std::string& s) {
+  if (s == "midpoint") return TimeRule::kMidpoint;
+  if (s == "left") return TimeRule::kLeft;
+  throw InputError("unknown time rule '" + s + "' (expected midpoint or left)");
+}
+
 void validate(const SkyConditions& c) {
   require(std::isfinite(c.site.latitude_deg) && std::abs(c.site.latitude_deg) <= 90.0,
           "latitude " + num(c.site.latitude_deg) + " is outside [-90, 90] degrees");

@@ -6,6 +6,7 @@
 #include "skyleaf/solar_position.h"
 
 #include <optional>
+#include <string>
 
 namespace skyleaf {
 
@@ -14,6 +15,13 @@ enum class SunTiming {
   kInstant,  ///< one UTC instant
   kSpan,     ///< [from, to) in `steps` midpoint steps
 };
+
+/// How a span is sampled: the midpoint rule (default, second order) or the paper's
+/// loop, a left Riemann sum (first order), kept to reproduce its figures.
+enum class TimeRule { kMidpoint, kLeft };
+
+const char* time_rule_name(TimeRule r);
+TimeRule parse_time_rule(const std::string& s);  ///< throws InputError
 
 struct SkyConditions {
   SkyModel model;
@@ -27,6 +35,7 @@ struct SkyConditions {
   UtcTime at;                    ///< kInstant
   UtcTime from, to;              ///< kSpan
   int steps = 100;               ///< kSpan, n ≥ 1
+  TimeRule time_rule = TimeRule::kMidpoint;
   /// Measured irradiances for a fixed sun or an instant; otherwise the clear-sky model.
   std::optional<double> dhi_w_m2, dni_w_m2;
   BirdAtmosphere clear_sky;

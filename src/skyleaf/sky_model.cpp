@@ -27,6 +27,13 @@ constexpr std::array<CieCoefficients, 15> kCie = {{
     {-1.0, -0.15, 24.0, -2.8, 0.15, "white-blue turbid sky with broad solar corona"},
 }};
 
+// exp(d·π/2) of each type, the indicatrix's constant term.
+const std::array<double, 15> kCieExpHalfPi = [] {
+  std::array<double, 15> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::exp(kCie[i].d * kHalfPi);
+  return out;
+}();
+
 }  // namespace
 
 const CieCoefficients& cie_coefficients(int type) {
@@ -61,18 +68,16 @@ double SkyModel::gradation(double cos_theta) const {
   return 1.0;
 }
 
-double SkyModel::indicatrix(double gamma_rad) const {
+double SkyModel::indicatrix(double gamma_rad, double cg) const {
   switch (kind) {
     case SkyKind::kUniform:
     case SkyKind::kPaperOvercast: return 1.0;
-    case SkyKind::kPaperClear: {
-      const double cg = std::cos(gamma_rad);
-      return 0.91 + 10.0 * std::exp(-3.0 * gamma_rad) + 0.45 * cg * cg;
-    }
+    case SkyKind::kPaperClear: return 0.91 + 10.0 * std::exp(-3.0 * gamma_rad) + 0.45 * cg * cg;
     case SkyKind::kCie: {
-      const CieCoefficients& k = kCie[static_cast<std::size_t>(cie_type - 1)];
-      const double cg = std::cos(gamma_rad);
-      return 1.0 + k.c * (std::exp(k.d * gamma_rad) - std::exp(k.d * kHalfPi)) + k.e * cg * cg;
+      const std::size_t i = static_cast<std::size_t>(cie_type - 1);
+      const CieCoefficients& k = kCie[i];
+      if (k.c == 0.0) return 1.0 + k.e * cg * cg;
+      return 1.0 + k.c * (std::exp(k.d * gamma_rad) - kCieExpHalfPi[i]) + k.e * cg * cg;
     }
   }
   return 1.0;
@@ -85,8 +90,8 @@ double SkyModel::zenith_normalisation(const Vec3& sun) const {
 double SkyModel::relative_radiance(const Vec3& sky, const Vec3& sun) const {
   const double g = gradation(sky.z);
   if (!depends_on_sun()) return g / gradation(1.0);
-  const double gamma = safe_acos(glm::dot(sky, sun));
-  return indicatrix(gamma) * g / zenith_normalisation(sun);
+  const double cg = std::clamp(glm::dot(sky, sun), -1.0, 1.0);
+  return indicatrix(std::acos(cg), cg) * g / zenith_normalisation(sun);
 }
 
 SkyModel parse_sky_model(const std::string& text) {

@@ -42,8 +42,11 @@ struct SkyModel {
 
   /// Gradation φ(θ) from cos θ; cos θ is clamped to [0, 1] so the horizon stays finite.
   double gradation(double cos_theta) const;
-  /// Indicatrix f(γ) from the angle γ ∈ [0, π] between sun and sky point.
-  double indicatrix(double gamma_rad) const;
+  /// Indicatrix f(γ) from the angle γ ∈ [0, π] between sun and sky point and its
+  /// cosine (passed in because callers have it: cos(acos(x)) was a third of the cost).
+  double indicatrix(double gamma_rad, double cos_gamma) const;
+  /// The same from γ alone.
+  double indicatrix(double gamma_rad) const { return indicatrix(gamma_rad, std::cos(gamma_rad)); }
   /// L / Lz at the unit sky direction `sky` for the unit sun direction `sun`.
   double relative_radiance(const Vec3& sky, const Vec3& sun) const;
   /// f(z0)·φ(0): the zenith value that L/Lz is normalised by.

@@ -25,7 +25,10 @@ double SkyRadiance::radiance(const Vec3& d) const {
 double SkyRadiance::radiance_with_gradation(const Vec3& d, double gradation) const {
   if (!model_.depends_on_sun()) return terms_.empty() ? 0.0 : gradation * terms_[0].coefficient;
   double sum = 0.0;
-  for (const SunTerm& t : terms_) sum += t.coefficient * model_.indicatrix(safe_acos(glm::dot(d, t.sun)));
+  for (const SunTerm& t : terms_) {
+    const double cg = std::clamp(glm::dot(d, t.sun), -1.0, 1.0);
+    sum += t.coefficient * model_.indicatrix(std::acos(cg), cg);
+  }
   return gradation * sum;
 }
 

@@ -40,7 +40,7 @@ json inputs(const Sky& sky) {
       j["from"] = format_utc_time(c.from);
       j["to"] = format_utc_time(c.to);
       j["steps"] = c.steps;
-      j["time_rule"] = "midpoint";
+      j["time_rule"] = time_rule_name(c.time_rule);
       break;
   }
   if (!c.relative) {

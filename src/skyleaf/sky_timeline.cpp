@@ -85,10 +85,11 @@ std::vector<SkyInstant> sky_timeline(const SkyConditions& c) {
     case SunTiming::kSpan: {
       out.resize(static_cast<std::size_t>(c.steps));
       const double dt = (c.to.unix_seconds - c.from.unix_seconds) / c.steps;
+      const double offset = c.time_rule == TimeRule::kMidpoint ? 0.5 : 0.0;
       tbb::parallel_for(0, c.steps, [&](int i) {
         SkyInstant& s = out[static_cast<std::size_t>(i)];
         s.has_time = true;
-        s.time.unix_seconds = c.from.unix_seconds + (i + 0.5) * dt;  // midpoint rule
+        s.time.unix_seconds = c.from.unix_seconds + (i + offset) * dt;
         s.weight = 1.0 / c.steps;
         place_sun(c, s);
         light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(s.time)), false);

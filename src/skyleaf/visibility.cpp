@@ -1,0 +1,390 @@
+#include "skyleaf/visibility.h"
+
+#include "skyleaf/error.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <string>
+
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#define SKYLEAF_HAVE_MXCSR 1
+#endif
+
+namespace skyleaf {
+namespace {
+
+/// Rays per rtcOccluded1M call: large enough for Embree to sort rays into packets by
+/// octant, small enough to stay on the stack and in L1/L2.
+constexpr std::size_t kStreamBlock = 256;
+
+/// Embree wants flush-to-zero and denormals-are-zero on every thread that traces (it
+/// warns about it when verbose). The guard sets both for one occluded() call and puts
+/// the caller's MXCSR back, so no thread of the application changes mode behind its back.
+class DenormalsAreZeroScope {
+ public:
+#ifdef SKYLEAF_HAVE_MXCSR
+  DenormalsAreZeroScope() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | kFtz | kDaz); }
+  ~DenormalsAreZeroScope() { _mm_setcsr(saved_); }
+
+ private:
+  static constexpr unsigned kFtz = 0x8000;  // MXCSR bit 15
+  static constexpr unsigned kDaz = 0x0040;  // MXCSR bit 6
+  unsigned saved_;
+
+ public:
+#else
+  DenormalsAreZeroScope() = default;
+#endif
+  DenormalsAreZeroScope(const DenormalsAreZeroScope&) = delete;
+  DenormalsAreZeroScope& operator=(const DenormalsAreZeroScope&) = delete;
+};
+
+const char* error_name(RTCError code) {
+  switch (code) {
+    case RTC_ERROR_NONE: return "RTC_ERROR_NONE";
+    case RTC_ERROR_UNKNOWN: return "RTC_ERROR_UNKNOWN";
+    case RTC_ERROR_INVALID_ARGUMENT: return "RTC_ERROR_INVALID_ARGUMENT";
+    case RTC_ERROR_INVALID_OPERATION: return "RTC_ERROR_INVALID_OPERATION";
+    case RTC_ERROR_OUT_OF_MEMORY: return "RTC_ERROR_OUT_OF_MEMORY";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "RTC_ERROR_UNSUPPORTED_CPU";
+    case RTC_ERROR_CANCELLED: return "RTC_ERROR_CANCELLED";
+  }
+  return "RTC_ERROR_?";
+}
+
+RTCBuildQuality to_embree(BvhQuality quality) {
+  switch (quality) {
+    case BvhQuality::kLow: return RTC_BUILD_QUALITY_LOW;
+    case BvhQuality::kMedium: return RTC_BUILD_QUALITY_MEDIUM;
+    case BvhQuality::kHigh: return RTC_BUILD_QUALITY_HIGH;
+  }
+  return RTC_BUILD_QUALITY_HIGH;
+}
+
+/// One query's ray parameters, already in the scene's shifted float frame.
+struct RayBatch {
+  const Vec3* origins;
+  std::size_t count;
+  Vec3 shift;
+  float dir[3];
+  float tfar;
+  uint8_t* out;
+
+  void origin(std::size_t i, float* o) const {
+    const Vec3 p = origins[i] - shift;  // in double, so the rounding is that of the shifted value
+    o[0] = static_cast<float>(p.x);
+    o[1] = static_cast<float>(p.y);
+    o[2] = static_cast<float>(p.z);
+  }
+};
+
+void fill_ray(const RayBatch& b, std::size_t i, RTCRay& ray) {
+  float o[3];
+  b.origin(i, o);
+  ray.org_x = o[0];
+  ray.org_y = o[1];
+  ray.org_z = o[2];
+  ray.tnear = 0.0f;
+  ray.dir_x = b.dir[0];
+  ray.dir_y = b.dir[1];
+  ray.dir_z = b.dir[2];
+  ray.time = 0.0f;
+  ray.tfar = b.tfar;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = static_cast<unsigned>(i);
+  ray.flags = 0;
+}
+
+// Embree marks an occluded ray by setting its tfar to −∞; tfar starts ≥ 0.
+bool is_occluded(float tfar) { return tfar < 0.0f; }
+
+void occluded_single(RTCScene scene, const RayBatch& b) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < b.count; ++i) {
+    RTCRay ray;
+    fill_ray(b, i, ray);
+    rtcOccluded1(scene, &context, &ray);
+    b.out[i] = is_occluded(ray.tfar) ? 1 : 0;
+  }
+}
+
+/// SoA packets of N rays. The last packet masks its missing lanes out (valid = 0) and
+/// fills them with a copy of the last ray so no lane holds garbage.
+template <int N, typename RayN, void (*OccludedN)(const int*, RTCScene, RTCIntersectContext*, RayN*)>
+void occluded_packets(RTCScene scene, const RayBatch& b) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  // Embree requires the valid mask and the packet aligned to the packet width.
+  alignas(64) int valid[N];
+  RayN packet;
+  for (std::size_t first = 0; first < b.count; first += N) {
+    for (int k = 0; k < N; ++k) {
+      const std::size_t i = std::min(first + static_cast<std::size_t>(k), b.count - 1);
+      valid[k] = first + static_cast<std::size_t>(k) < b.count ? -1 : 0;
+      float o[3];
+      b.origin(i, o);
+      packet.org_x[k] = o[0];
+      packet.org_y[k] = o[1];
+      packet.org_z[k] = o[2];
+      packet.tnear[k] = 0.0f;
+      packet.dir_x[k] = b.dir[0];
+      packet.dir_y[k] = b.dir[1];
+      packet.dir_z[k] = b.dir[2];
+      packet.time[k] = 0.0f;
+      packet.tfar[k] = b.tfar;
+      packet.mask[k] = 0xFFFFFFFFu;
+      packet.id[k] = static_cast<unsigned>(i);
+      packet.flags[k] = 0;
+    }
+    OccludedN(valid, scene, &context, &packet);
+    for (int k = 0; k < N && first + static_cast<std::size_t>(k) < b.count; ++k) {
+      b.out[first + static_cast<std::size_t>(k)] = is_occluded(packet.tfar[k]) ? 1 : 0;
+    }
+  }
+}
+
+void occluded_stream(RTCScene scene, const RayBatch& b, bool coherent) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  RTCRay rays[kStreamBlock];
+  for (std::size_t first = 0; first < b.count; first += kStreamBlock) {
+    const std::size_t m = std::min(kStreamBlock, b.count - first);
+    for (std::size_t k = 0; k < m; ++k) fill_ray(b, first + k, rays[k]);
+    rtcOccluded1M(scene, &context, rays, static_cast<unsigned>(m), sizeof(RTCRay));
+    for (std::size_t k = 0; k < m; ++k) b.out[first + k] = is_occluded(rays[k].tfar) ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+const char* occlusion_mode_name(OcclusionMode mode) {
+  switch (mode) {
+    case OcclusionMode::kSingle: return "single";
+    case OcclusionMode::kPacket4: return "packet4";
+    case OcclusionMode::kPacket8: return "packet8";
+    case OcclusionMode::kPacket16: return "packet16";
+    case OcclusionMode::kStream: return "stream";
+    case OcclusionMode::kStreamCoherent: return "stream_coherent";
+  }
+  return "?";
+}
+
+struct EmbreeScene::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;  // null for a mesh without triangles
+  OcclusionMode mode = OcclusionMode::kStream;
+  std::size_t triangle_count = 0;
+  Vec3 shift{0.0};
+  double build_seconds = 0.0;
+  std::size_t memory_after_build = 0;
+
+  // Written by Embree's callbacks, possibly from its build threads.
+  std::atomic<int64_t> bytes{0};
+  std::atomic<int64_t> peak_bytes{0};
+  std::atomic<bool> failed{false};
+  std::mutex message_mutex;
+  std::string message;
+
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    // Scene before device: the scene holds a reference into the device.
+    if (scene != nullptr) rtcReleaseScene(scene);
+    if (device != nullptr) rtcReleaseDevice(device);
+  }
+
+  // Records the error instead of throwing: an exception must not unwind through
+  // Embree's C frames or its TBB build threads. The API call that failed checks the
+  // flag once Embree has returned.
+  static void on_error(void* user, RTCError code, const char* text) {
+    auto* self = static_cast<Impl*>(user);
+    {
+      std::lock_guard<std::mutex> lock(self->message_mutex);
+      if (self->message.empty()) {
+        self->message = std::string("Embree error ") + error_name(code) + ": " + (text != nullptr ? text : "");
+      }
+    }
+    self->failed.store(true, std::memory_order_release);
+  }
+
+  static bool on_memory(void* user, ssize_t delta, bool /*post*/) {
+    auto* self = static_cast<Impl*>(user);
+    const int64_t now = self->bytes.fetch_add(static_cast<int64_t>(delta), std::memory_order_relaxed) + delta;
+    int64_t peak = self->peak_bytes.load(std::memory_order_relaxed);
+    while (now > peak && !self->peak_bytes.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
+    }
+    return true;  // never veto an allocation
+  }
+
+  void throw_if_failed(const char* during) {
+    if (!failed.load(std::memory_order_acquire)) return;
+    std::lock_guard<std::mutex> lock(message_mutex);
+    throw IoError(message + " (during " + during + ")");
+  }
+};
+
+EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.mode = options.mode;
+  s.triangle_count = mesh.triangle_count();
+
+  // Validate before Embree sees anything: it does not check indices.
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const Vec3& p = mesh.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      throw InputError("vertex " + std::to_string(v) + " has a non-finite coordinate");
+    }
+  }
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    for (uint32_t index : mesh.triangles[t]) {
+      if (index >= mesh.positions.size()) {
+        throw InputError("triangle " + std::to_string(t) + " uses vertex " + std::to_string(index) +
+                         " but the mesh has " + std::to_string(mesh.positions.size()) + " vertices");
+      }
+    }
+  }
+  SKYLEAF_CHECK_MSG(mesh.positions.size() <= std::numeric_limits<unsigned>::max() &&
+                        mesh.triangle_count() <= std::numeric_limits<unsigned>::max(),
+                    "Embree indexes vertices and triangles with 32 bits");
+  s.shift = mesh_bounds(mesh).centre();
+
+  s.device = rtcNewDevice(nullptr);
+  if (s.device == nullptr) {
+    throw IoError(std::string("cannot create an Embree device: ") + error_name(rtcGetDeviceError(nullptr)));
+  }
+  rtcSetDeviceErrorFunction(s.device, &Impl::on_error, &s);
+  rtcSetDeviceMemoryMonitorFunction(s.device, &Impl::on_memory, &s);
+
+  // An empty mesh gets no scene at all: every ray escapes, and Embree is spared
+  // zero-sized buffers.
+  if (mesh.triangle_count() == 0) return;
+
+  s.scene = rtcNewScene(s.device);
+  rtcSetSceneFlags(s.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+  rtcSetSceneBuildQuality(s.scene, to_embree(options.quality));
+
+  RTCGeometry geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(geometry, to_embree(options.quality));
+  // Embree-owned buffers: Embree pads them as its SIMD loads need.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangle_count()));
+  if (vertices == nullptr || indices == nullptr) {
+    rtcReleaseGeometry(geometry);
+    s.throw_if_failed("buffer allocation");
+    throw IoError("Embree could not allocate the geometry buffers");
+  }
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const Vec3 p = mesh.positions[v] - s.shift;
+    vertices[3 * v + 0] = static_cast<float>(p.x);
+    vertices[3 * v + 1] = static_cast<float>(p.y);
+    vertices[3 * v + 2] = static_cast<float>(p.z);
+  }
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    for (int c = 0; c < 3; ++c) indices[3 * t + static_cast<std::size_t>(c)] = mesh.triangles[t][static_cast<std::size_t>(c)];
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(s.scene, geometry);
+  rtcReleaseGeometry(geometry);  // the scene keeps its own reference
+  s.throw_if_failed("geometry setup");
+
+  const auto start = std::chrono::steady_clock::now();
+  rtcCommitScene(s.scene);
+  s.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.throw_if_failed("BVH build");
+  s.memory_after_build = static_cast<std::size_t>(std::max<int64_t>(0, s.bytes.load()));
+}
+
+EmbreeScene::~EmbreeScene() = default;
+EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
+EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
+
+void EmbreeScene::occluded(const Vec3* origins, std::size_t count, const Vec3& direction, double t_far,
+                           uint8_t* out_occluded) const {
+  SKYLEAF_CHECK_MSG(impl_ != nullptr, "use of a moved-from EmbreeScene");
+  if (count == 0) return;
+  SKYLEAF_CHECK(origins != nullptr && out_occluded != nullptr);
+  SKYLEAF_CHECK_MSG(t_far > 0.0, "t_far = " << t_far);
+  SKYLEAF_CHECK_MSG(std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z) &&
+                        glm::dot(direction, direction) > 0.0,
+                    "direction must be finite and non-zero");
+  Impl& s = *impl_;
+  if (s.scene == nullptr) {
+    std::fill(out_occluded, out_occluded + count, uint8_t{0});
+    return;
+  }
+
+  constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+  const RayBatch batch{origins,
+                       count,
+                       s.shift,
+                       {static_cast<float>(direction.x), static_cast<float>(direction.y), static_cast<float>(direction.z)},
+                       t_far > kFloatMax ? std::numeric_limits<float>::infinity() : static_cast<float>(t_far),
+                       out_occluded};
+
+  const DenormalsAreZeroScope denormals_are_zero;
+  switch (s.mode) {
+    case OcclusionMode::kSingle: occluded_single(s.scene, batch); break;
+    case OcclusionMode::kPacket4: occluded_packets<4, RTCRay4, rtcOccluded4>(s.scene, batch); break;
+    case OcclusionMode::kPacket8: occluded_packets<8, RTCRay8, rtcOccluded8>(s.scene, batch); break;
+    case OcclusionMode::kPacket16: occluded_packets<16, RTCRay16, rtcOccluded16>(s.scene, batch); break;
+    case OcclusionMode::kStream: occluded_stream(s.scene, batch, false); break;
+    case OcclusionMode::kStreamCoherent: occluded_stream(s.scene, batch, true); break;
+  }
+  s.throw_if_failed("occlusion query");
+}
+
+const char* EmbreeScene::name() const {
+  switch (mode()) {
+    case OcclusionMode::kSingle: return "embree/single";
+    case OcclusionMode::kPacket4: return "embree/packet4";
+    case OcclusionMode::kPacket8: return "embree/packet8";
+    case OcclusionMode::kPacket16: return "embree/packet16";
+    case OcclusionMode::kStream: return "embree/stream";
+    case OcclusionMode::kStreamCoherent: return "embree/stream_coherent";
+  }
+  return "embree/?";
+}
+
+void EmbreeScene::set_mode(OcclusionMode mode) {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  impl_->mode = mode;
+}
+OcclusionMode EmbreeScene::mode() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->mode;
+}
+std::size_t EmbreeScene::triangle_count() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->triangle_count;
+}
+Vec3 EmbreeScene::origin_shift() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->shift;
+}
+double EmbreeScene::build_seconds() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->build_seconds;
+}
+std::size_t EmbreeScene::memory_bytes() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->memory_after_build;
+}
+std::size_t EmbreeScene::peak_memory_bytes() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return static_cast<std::size_t>(std::max<int64_t>(0, impl_->peak_bytes.load()));
+}
+
+}  // namespace skyleaf

@@ -1,0 +1,98 @@
+#pragma once
+/// The Embree 3 ray-casting back end: a BVH over every triangle of a plant, answering
+/// batched shadow-ray (occlusion) queries. Embree itself stays inside visibility.cpp;
+/// this header only names the options and the RAII owner.
+#include "skyleaf/mesh.h"
+#include "skyleaf/visibility_query.h"
+
+#include <cstddef>
+#include <memory>
+
+namespace skyleaf {
+
+/// How EmbreeScene hands a batch of rays to Embree. All modes answer the same question
+/// and agree bit for bit with each other except on rays grazing an edge; they differ
+/// only in speed, so benchmarks can compare them.
+enum class OcclusionMode {
+  kSingle,          ///< rtcOccluded1, one ray at a time
+  kPacket4,         ///< rtcOccluded4, SoA packets of 4 rays (tail masked out)
+  kPacket8,         ///< rtcOccluded8, packets of 8 (native with AVX2)
+  kPacket16,        ///< rtcOccluded16, packets of 16 (emulated without AVX-512)
+  kStream,          ///< rtcOccluded1M, blocks of rays, incoherent context flag
+  kStreamCoherent,  ///< rtcOccluded1M, blocks of rays, RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+};
+
+/// "single", "packet4", "packet8", "packet16", "stream", "stream_coherent".
+const char* occlusion_mode_name(OcclusionMode mode);
+
+/// Embree's BVH build quality (RTC_BUILD_QUALITY_LOW / MEDIUM / HIGH). HIGH adds
+/// spatial splits: slower to build, faster to traverse, which pays off here because a
+/// plant is built once and then traced with hundreds of directions.
+enum class BvhQuality { kLow, kMedium, kHigh };
+
+/// Construction options of EmbreeScene; the defaults are what measured fastest on the
+/// development machine (2-core AMD EPYC, AVX2; see bench/visibility_bench.cpp).
+struct EmbreeSceneOptions {
+  OcclusionMode mode = OcclusionMode::kStream;
+  BvhQuality quality = BvhQuality::kHigh;
+  /// RTC_SCENE_FLAG_ROBUST: Embree's watertight, more accurate (and slower) traversal
+  /// and intersection. Off by default: the test suite measures no light leaking through
+  /// shared edges of a tessellated surface without it.
+  bool robust = false;
+};
+
+/// RAII owner of an Embree device and a committed scene holding all triangles of a
+/// Mesh, implementing VisibilityQuery.
+///
+/// Precision: Embree works in float. The mesh is translated by −origin_shift() (the
+/// centre of its bounds) before conversion, and query origins the same way (in double,
+/// before rounding), so a plant 10 km from the world origin is traced with the float
+/// precision of its own extent (≈ 1e-7 × its size), not of 10 km (≈ 1 mm).
+///
+/// Thread safety: occluded() may be called concurrently; set_mode() may not overlap
+/// with it. Embree's own threads (the BVH build) use TBB's default arena.
+///
+/// Errors: an Embree error (reported through the device error callback) becomes an
+/// IoError thrown by the call that triggered it; the callback itself never throws
+/// through Embree. A failed device stays failed: later calls throw too.
+class EmbreeScene final : public VisibilityQuery {
+ public:
+  /// Builds the BVH over all triangles of `mesh` (zero-area ones included; Embree never
+  /// hits them). Throws InputError if a triangle indexes a missing vertex or a vertex is
+  /// not finite, IoError if Embree fails.
+  explicit EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options = {});
+  ~EmbreeScene() override;
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+  /// Moving transfers the device and scene; a moved-from scene may only be destroyed.
+  EmbreeScene(EmbreeScene&&) noexcept;
+  EmbreeScene& operator=(EmbreeScene&&) noexcept;
+
+  /// See VisibilityQuery::occluded. Rays are cast with tnear = 0 exactly (Embree accepts
+  /// hits with t > tnear), tfar = t_far rounded to float, mask = all bits, time = 0.
+  void occluded(const Vec3* origins, std::size_t count, const Vec3& direction, double t_far,
+                uint8_t* out_occluded) const override;
+  /// "embree/<mode name>".
+  const char* name() const override;
+
+  /// Not thread-safe with respect to concurrent occluded() calls.
+  void set_mode(OcclusionMode mode);
+  OcclusionMode mode() const;
+
+  std::size_t triangle_count() const;
+  /// World-frame point subtracted from every vertex and origin before float conversion.
+  Vec3 origin_shift() const;
+  /// Wall time of the BVH build (rtcCommitScene), seconds.
+  double build_seconds() const;
+  /// Bytes Embree holds for this scene after the build (vertex and index buffers plus
+  /// BVH), as counted by the device's memory monitor callback.
+  std::size_t memory_bytes() const;
+  /// Largest byte count the memory monitor saw, including the builder's temporaries.
+  std::size_t peak_memory_bytes() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skyleaf
