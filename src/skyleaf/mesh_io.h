@@ -58,6 +58,9 @@ struct MeshLoadReport {
   /// by exactly two of the leaf's triangles): thin shells whose one-sided area is about
   /// half their triangle area.
   std::size_t closed_leaves = 0;
+  /// Closed leaves wound inward (negative enclosed volume): their counter-clockwise
+  /// front faces point into the leaf.
+  std::size_t closed_leaves_inward = 0;
   /// Edges (after welding equal positions) used by more than two triangles of one leaf.
   std::size_t non_manifold_edges = 0;
   std::vector<std::string> warnings;  ///< anything odd that did not stop the load

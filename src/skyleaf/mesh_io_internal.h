@@ -66,4 +66,26 @@ void assign_leaves(const RawMesh& raw, Mesh& mesh, MeshLoadReport& report);
 bool parse_double(std::string_view token, double& value);
 bool parse_int(std::string_view token, int64_t& value);
 
+/// Appends `value` with that many significant digits (%g style, locale-free).
+void append_number(std::string& out, double value, int significant_digits);
+void append_int(std::string& out, int64_t value);
+
+}  // namespace skyleaf::mesh_io
+
+namespace skyleaf::mesh_io {
+
+/// A mesh as OpenMesh's reader sees it (a PolyMesh, so no face is split or merged): an
+/// independent check that files written here are readable by a common library, and of
+/// the counts the own readers find.
+struct OpenMeshView {
+  std::vector<Vec3> positions;
+  std::vector<std::vector<uint32_t>> faces;
+  std::vector<int> leaf_id;                     ///< PLY face leaf_id (int); empty if absent
+  std::vector<std::vector<double>> properties;  ///< per requested double face property; empty if absent
+};
+
+/// Reads `path` with OpenMesh (Options::Custom for PLY face properties). IoError if
+/// OpenMesh cannot read it.
+OpenMeshView read_with_openmesh(const std::string& path, const std::vector<std::string>& double_face_properties);
+
 }  // namespace skyleaf::mesh_io

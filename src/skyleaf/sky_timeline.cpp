@@ -44,8 +44,18 @@ void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2,
   }
   const SkyModel& model = c.model;
   const Vec3 sun = s.sun;
-  s.relative_horizontal =
-      horizontal_integral([&](const Vec3& d) { return model.relative_radiance(d, sun); }, sun);
+  // The model's normalisation f(z0)·φ(0) is constant over the sky: divide once.
+  const double zenith = model.zenith_normalisation(sun);
+  if (model.depends_on_sun()) {
+    s.relative_horizontal = horizontal_integral(
+        [&](const Vec3& d) {
+          const double cg = std::clamp(glm::dot(d, sun), -1.0, 1.0);
+          return model.indicatrix(std::acos(cg), cg) * model.gradation(d.z);
+        },
+        sun) / zenith;
+  } else {
+    s.relative_horizontal = horizontal_integral([&](const Vec3& d) { return model.gradation(d.z); }, sun) / zenith;
+  }
   SKYLEAF_CHECK_MSG(s.relative_horizontal > 0.0 && std::isfinite(s.relative_horizontal),
                     "relative horizontal integral " << s.relative_horizontal);
   s.radiance_scale = c.relative ? 1.0 : s.dhi_w_m2 / s.relative_horizontal;

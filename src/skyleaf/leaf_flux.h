@@ -1,0 +1,62 @@
+#pragma once
+/// Per-triangle flux from parallel lights and a visibility query (model.md §8, the
+/// paper's eq. 6): Φ_j = A_j Σ_k E_k V_jk max(0, n_j·d_k), V_jk the fraction of the
+/// triangle's sample points whose shadow ray toward d_k escapes the scene.
+///
+/// The integrator never sees Embree: it takes any VisibilityQuery, so tests can run
+/// it on a brute-force occluder.
+#include "skyleaf/light.h"
+#include "skyleaf/mesh.h"
+#include "skyleaf/visibility_query.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace skyleaf {
+
+enum class Sides {
+  kTwo,    ///< both faces of a leaf receive (the back face with −n), reported apart
+  kFront,  ///< only the front face (counter-clockwise corners) receives
+};
+
+struct FluxOptions {
+  int samples = 1;           ///< m sample points per triangle, a square (1, 4, 9, 16, …)
+  Sides sides = Sides::kTwo;
+  /// Shadow-ray origins sit this far off the surface along the side's normal (m);
+  /// < 0: 1e-6 × the scene's bounding radius (float precision of a centred scene
+  /// is ~1e-7 of it), so a flat leaf never shadows itself at any scale or distance.
+  double ray_offset_m = -1.0;
+  /// Receiver triangles per task of the parallel loop (one light at a time).
+  int chunk_triangles = 2048;
+};
+
+/// What one triangle receives, W (or Lz·sr·m² in relative mode).
+struct TriangleFlux {
+  double front_w = 0.0, back_w = 0.0;
+  double sun_w = 0.0, sky_w = 0.0, ground_w = 0.0;
+  /// Σ over sun lights of E_s·V_js (the side facing the sun): with Σ_s E_s, the
+  /// share of the direct beam that reaches the triangle unshadowed.
+  double sun_seen_w_m2 = 0.0;
+  double total_w() const { return front_w + back_w; }
+};
+
+struct FluxResult {
+  std::vector<TriangleFlux> triangles;  ///< one per mesh triangle; zero for non-receivers
+  double sun_excitance_w_m2 = 0.0;      ///< Σ_s E_s over the sun lights
+  uint64_t rays = 0;                    ///< shadow rays cast
+  uint64_t pairs_skipped = 0;           ///< (triangle side, light) pairs facing away: no ray
+  double ray_offset_m = 0.0;            ///< the offset used
+};
+
+/// Called after each light with (lights done, lights in all); may be empty.
+using FluxProgress = std::function<void(std::size_t, std::size_t)>;
+
+/// Flux of every receiver triangle (receiver[t] != 0; empty = all) under `lights`.
+/// Degenerate (zero-area) triangles receive nothing. Parallel over chunks of
+/// receivers, spatially ordered (Morton) so each batch of rays is coherent.
+/// Throws InputError for a bad sample count.
+FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, const std::vector<Light>& lights,
+                        const VisibilityQuery& visibility, const FluxOptions& options, const FluxProgress& progress = {});
+
+}  // namespace skyleaf
