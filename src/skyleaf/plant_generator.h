@@ -23,7 +23,8 @@ namespace skyleaf {
 
 /// An Arabidopsis-like rosette: spoon-shaped (spatulate) leaves on short flat petioles in
 /// a golden-angle spiral, older leaves longer and flatter, younger ones shorter and
-/// steeper, all slightly curled upward. About 2·leaf_length across, 2–4 cm tall.
+/// steeper, all slightly curled upward. With the defaults about 14 cm across and 3.7 cm tall,
+/// 16 blades + 16 petioles, 2592 triangles.
 ///
 /// Leaf k (k = 0 the oldest) has length L_k = leaf_length·(1 − (1 − youngest_scale)·a)·(1 + j),
 /// a = k/(leaf_count − 1), j uniform in ±size_jitter. Its midrib is a circular arc in
@@ -36,7 +37,7 @@ namespace skyleaf {
 /// W·B·(4/15)/f_max ≈ 0.6928·W·B (the mesh, a polygon inscribed in it, is slightly less).
 struct RosetteParams {
   int leaf_count = 16;                 ///< leaves, 1–64
-  double leaf_length = 0.075;          ///< m, petiole + blade along the midrib, oldest leaf
+  double leaf_length = 0.085;          ///< m, petiole + blade along the midrib, oldest leaf
   double youngest_scale = 0.4;         ///< length of the youngest leaf / the oldest's, (0, 1]
   double petiole_fraction = 0.3;       ///< petiole share of a leaf's length, [0, 0.9]
   double blade_width_ratio = 0.5;      ///< widest blade width / blade length, (0, 2]
@@ -66,7 +67,7 @@ struct RosetteParams {
 /// first_azimuth_deg + 180°·k (± jitter), has length max_leaf_length·(0.4 + 0.6·g(x)),
 /// g(x) = exp(−((x − 0.6)/0.33)²), x = (k + 0.5)/n (longest around the ear) and widest
 /// width max_leaf_width·(0.65 + 0.35·g(x)). Its midrib leaves the stem at an elevation
-/// that grows linearly from bottom_ elevation_deg (lowest leaf) to top_elevation_deg and
+/// that grows linearly from bottom_elevation_deg (lowest leaf) to top_elevation_deg and
 /// bends down by droop·(s/L)^1.6 at arc length s, the droop growing from top_droop_deg
 /// to bottom_droop_deg — but never so far that the leaf comes within 2 cm of the ground.
 struct MaizeParams {
@@ -98,15 +99,15 @@ struct MaizeParams {
 /// A small broadleaf shrub: a trunk splitting into main_branches branches, each branch
 /// bearing two laterals and a leader, `levels` deep; leaves on the last two levels. The
 /// woody parts are closed hexagonal prisms ("branch_<k>", branch_000 the trunk); the
-/// leaves are small elliptic blades (about 96 % of the ellipse's π·L·W/4, being polygons
+/// leaves are small elliptic blades (about 97 % of the ellipse's π·L·W/4, being polygons
 /// inscribed in it). The branch skeleton is scaled so that its top is at height −
-/// leaf_length/2; the leaves reach a few cm around that. With the defaults: 576 leaves,
+/// leaf_length/2; the leaves reach a few cm around that. With the defaults: 540 leaves,
 /// about 35 k triangles, 0.8 m tall, 0.9 m across.
 struct ShrubParams {
   double height = 0.8;                ///< m, approximate total height, > 0
-  int main_branches = 4;              ///< branches from the top of the trunk, 1–12
+  int main_branches = 5;              ///< branches from the top of the trunk, 1–12
   int levels = 4;                     ///< branching levels above the trunk, 2–6
-  int leaves_per_twig = 4;            ///< leaves on each branch of the last two levels, 1–20
+  int leaves_per_twig = 3;            ///< leaves on each branch of the last two levels, 1–20
   double trunk_radius = 0.012;        ///< m, > 0 (children: 0.7 × parent)
   double leaf_length = 0.05;          ///< m, > 0
   double leaf_width = 0.025;          ///< m, > 0

@@ -303,8 +303,8 @@ Mesh make_shrub(const ShrubParams& p) {
   std::vector<Branch> branches;
   const double trunk_tilt = deg_to_rad(rng.uniform(0.0, 6.0));
   const double trunk_az = rng.uniform(0.0, kTwoPi);
-  branches.push_back({Vec3{0.0}, plant_gen::direction(trunk_az, kHalfPi - trunk_tilt), p.trunk_radius,
-                      0.85 * p.trunk_radius, 1.0, 0, rng.uniform(0.0, kTwoPi)});
+  branches.push_back({Vec3{0.0}, 0.3 * plant_gen::direction(trunk_az, kHalfPi - trunk_tilt), p.trunk_radius,
+                      0.85 * p.trunk_radius, 0.3, 0, rng.uniform(0.0, kTwoPi)});
   for (std::size_t i = 0; i < branches.size(); ++i) {
     const Branch parent = branches[i];  // a copy: push_back below may reallocate
     if (parent.level >= p.levels) continue;
@@ -317,8 +317,8 @@ Mesh make_shrub(const ShrubParams& p) {
     if (parent.level == 0) {
       for (int k = 0; k < p.main_branches; ++k) {
         const double az = trunk_az + kTwoPi * k / p.main_branches + rng.symmetric(0.35);
-        const double el = deg_to_rad(rng.uniform(30.0, 50.0));
-        const double len = 1.25 * (1.0 + rng.symmetric(0.1));
+        const double el = deg_to_rad(rng.uniform(45.0, 70.0));
+        const double len = 1.0 * (1.0 + rng.symmetric(0.1));
         add(1.0, plant_gen::direction(az, el), len, rng.uniform(0.0, kTwoPi));
       }
       continue;
@@ -330,7 +330,7 @@ Mesh make_shrub(const ShrubParams& p) {
       const double angle = deg_to_rad(rng.uniform(35.0, 50.0));
       const double len = 0.6 * parent.length * (1.0 + rng.symmetric(0.1));
       const Vec3 axis = plant_gen::rotate(plant_gen::any_perpendicular(pdir), pdir, roll);
-      const Vec3 d = tropism(plant_gen::rotate(pdir, axis, angle), parent.a + frac * (parent.b - parent.a), 0.25, 0.2);
+      const Vec3 d = tropism(plant_gen::rotate(pdir, axis, angle), parent.a + frac * (parent.b - parent.a), 0.25, 0.1);
       add(frac, d, len, roll);
     }
     const double bend = deg_to_rad(rng.uniform(8.0, 18.0));

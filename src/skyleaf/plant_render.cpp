@@ -7,6 +7,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <atomic>
@@ -29,7 +30,7 @@ constexpr int kTextScale = 2;
 constexpr int kPad = 16;
 constexpr int kBarWidth = 24;
 constexpr int kTickLength = 6;
-constexpr int kRoseRadius = 22;
+constexpr int kRoseRadius = 28;
 constexpr double kMargin = 0.05;  // of the drawing area, kept free on each side
 constexpr int kSubBits = 8;       // sub-pixel precision of the rasterizer
 constexpr std::int64_t kOne = std::int64_t{1} << kSubBits;
@@ -137,11 +138,11 @@ Camera make_camera(const PlantView& view) {
 }
 
 // A projected vertex: fixed-point pixel coordinates (kSubBits fraction bits) and
-// depth normalised to [0, 1], 1 nearest the camera.
+// depth normalised to [0, 1], 1 nearest the camera. x = kNoVertex: not finite.
+constexpr std::int32_t kNoVertex = std::numeric_limits<std::int32_t>::min();
 struct Vertex {
-  std::int32_t x = 0, y = 0;
+  std::int32_t x = kNoVertex, y = 0;
   float depth = 0.0f;
-  bool ok = false;
 };
 
 // The z-buffer over the drawing area: (depth << 32) | (triangle + 1), 0 = empty.
@@ -163,10 +164,11 @@ std::int64_t edge(const Vertex& p, const Vertex& q, std::int64_t sx, std::int64_
 int first_pixel(std::int64_t lo) { return lo <= kHalf ? 0 : static_cast<int>((lo - kHalf + kOne - 1) / kOne); }
 int last_pixel(std::int64_t hi) { return hi < kHalf ? -1 : static_cast<int>((hi - kHalf) / kOne); }
 
-void rasterize(Vertex a, Vertex b, Vertex c, std::uint32_t id, Frame& f) {
-  if (!a.ok || !b.ok || !c.ok) return;
+// Draws one triangle into the z-buffer; false if it covers no pixel centre's box.
+bool rasterize(Vertex a, Vertex b, Vertex c, std::uint32_t id, Frame& f) {
+  if (a.x == kNoVertex || b.x == kNoVertex || c.x == kNoVertex) return false;
   std::int64_t area = edge(a, b, c.x, c.y);
-  if (area == 0) return;  // degenerate on screen (or seen edge-on)
+  if (area == 0) return false;  // degenerate on screen (or seen edge-on)
   if (area < 0) {         // two-sided: orient every triangle the same way
     std::swap(b, c);
     area = -area;
@@ -175,7 +177,7 @@ void rasterize(Vertex a, Vertex b, Vertex c, std::uint32_t id, Frame& f) {
   const int px1 = std::min(f.x1 - 1, last_pixel(std::max({a.x, b.x, c.x})));
   const int py0 = std::max(f.y0, first_pixel(std::min({a.y, b.y, c.y})));
   const int py1 = std::min(f.y1 - 1, last_pixel(std::max({a.y, b.y, c.y})));
-  if (px0 > px1 || py0 > py1) return;
+  if (px0 > px1 || py0 > py1) return false;
 
   // Edge functions, ≥ 0 inside. Top-left rule: a sample exactly on an edge
   // belongs to the triangle only if that edge is a top or a left edge, so two
@@ -214,6 +216,7 @@ void rasterize(Vertex a, Vertex b, Vertex c, std::uint32_t id, Frame& f) {
     }
     for (int k = 0; k < 3; ++k) row[k] += step_y[k];
   }
+  return true;
 }
 
 Rgb scaled(Rgb c, double s) {
@@ -238,10 +241,10 @@ void draw_arrow(RgbImage& image, double x0, double y0, double x1, double y1, Rgb
 // Ground rose (the horizon circle as the camera sees it, an arrow to north and
 // the four letters) and an "up" arrow, with the view angles underneath; (x, y)
 // is the top-left of the block, kCompassWidth × kCompassHeight pixels.
-constexpr int kCompassWidth = 2 * kRoseRadius + 24 + 36;
-constexpr int kCompassHeight = 2 * kRoseRadius + 28 + 14;
+constexpr int kCompassWidth = 2 * kRoseRadius + 28 + 36;
+constexpr int kCompassHeight = 2 * kRoseRadius + 48;
 void draw_compass(RgbImage& image, int x, int y, const Camera& cam, const PlantView& view) {
-  const double cx = x + 12 + kRoseRadius, cy = y + 14 + kRoseRadius;
+  const double cx = x + 14 + kRoseRadius, cy = y + 18 + kRoseRadius;
   const auto ground = [&](double az) {
     const auto [sx, sy] = cam.screen({std::sin(az), std::cos(az), 0.0});
     return std::pair<double, double>{cx + kRoseRadius * sx, cy + kRoseRadius * sy};
@@ -259,14 +262,15 @@ void draw_compass(RgbImage& image, int x, int y, const Camera& cam, const PlantV
     const double len = std::hypot(sx, sy);
     if (len < 0.35) continue;  // points at or away from the camera: nothing to show
     if (i == 0) draw_arrow(image, cx, cy, cx + kRoseRadius * sx, cy + kRoseRadius * sy, kInk);
-    const double lx = cx + (kRoseRadius * len + 8.0) * sx / len;
-    const double ly = cy + (kRoseRadius * len + 8.0) * sy / len;
-    draw_text(image, static_cast<int>(std::lround(lx)) - 2, static_cast<int>(std::lround(ly)) - 3,
-              letters[i], i == 0 ? kInk : kMuted);
+    const int scale = i == 0 ? 2 : 1;  // north stands out
+    const double off = kRoseRadius * len + 5.0 + 4.0 * scale;
+    draw_text(image, static_cast<int>(std::lround(cx + off * sx / len)) - 5 * scale / 2,
+              static_cast<int>(std::lround(cy + off * sy / len)) - 7 * scale / 2, letters[i],
+              i == 0 ? kInk : kMuted, scale);
   }
   const double up = -cam.screen({0.0, 0.0, 1.0}).second;  // screen length of a vertical
   if (std::fabs(up) >= 0.35) {
-    const double ux = cx + kRoseRadius + 30, half = 0.5 * kRoseRadius * up * 1.6;
+    const double ux = cx + kRoseRadius + 34, half = 0.8 * kRoseRadius * up;
     draw_arrow(image, ux, cy + half, ux, cy - half, kInk);
     draw_text(image, static_cast<int>(ux) - 5, static_cast<int>(cy - std::fabs(half)) - 13, "up",
               kMuted);
@@ -402,45 +406,62 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
 
   // Project the vertices and fit their extent into the drawing area.
   const Camera cam = make_camera(view);
-  std::vector<Vec3> proj(vertex_count);  // (right, up, toward) coordinates
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertex_count, 8192),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                        const Vec3& p = mesh.positions[i];
-                        proj[i] = {glm::dot(p, cam.right), glm::dot(p, cam.up), glm::dot(p, cam.toward)};
-                      }
-                    });
-  Vec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
-  for (const Vec3& q : proj)
-    if (std::fabs(q.x) <= 1e30 && std::fabs(q.y) <= 1e30 && std::fabs(q.z) <= 1e30) {
-      lo = glm::min(lo, q);
-      hi = glm::max(hi, q);
-    }
+  struct Extent {
+    Vec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+  };
+  const auto project = [&](const Vec3& p) {  // (right, up, toward) coordinates
+    return Vec3{glm::dot(p, cam.right), glm::dot(p, cam.up), glm::dot(p, cam.toward)};
+  };
+  const auto usable = [](const Vec3& q) {  // finite, and far from overflowing
+    return std::fabs(q.x) <= 1e30 && std::fabs(q.y) <= 1e30 && std::fabs(q.z) <= 1e30;
+  };
+  const Extent ext = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, vertex_count, 16384), Extent{},
+      [&](const tbb::blocked_range<std::size_t>& r, Extent e) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          const Vec3 q = project(mesh.positions[i]);
+          if (!usable(q)) continue;
+          e.lo = glm::min(e.lo, q);
+          e.hi = glm::max(e.hi, q);
+        }
+        return e;
+      },
+      [](Extent x, const Extent& y) {
+        x.lo = glm::min(x.lo, y.lo);
+        x.hi = glm::max(x.hi, y.hi);
+        return x;
+      });
   const double area_w = frame.x1 - frame.x0, area_h = frame.y1 - frame.y0;
-  const double du = hi.x - lo.x, dv = hi.y - lo.y, dd = hi.z - lo.z;
+  const double du = ext.hi.x - ext.lo.x, dv = ext.hi.y - ext.lo.y, dd = ext.hi.z - ext.lo.z;
   double s = std::numeric_limits<double>::infinity();
   if (du > 0.0) s = std::min(s, area_w * (1.0 - 2.0 * kMargin) / du);
   if (dv > 0.0) s = std::min(s, area_h * (1.0 - 2.0 * kMargin) / dv);
   if (!std::isfinite(s)) s = 1.0;  // a single point, or nothing
-  const double mid_u = 0.5 * (lo.x + hi.x), mid_v = 0.5 * (lo.y + hi.y);
+  const double mid_u = 0.5 * (ext.lo.x + ext.hi.x), mid_v = 0.5 * (ext.lo.y + ext.hi.y);
+  // Fixed point of a pixel coordinate that lies inside the image by construction.
+  const auto fixed = [](double px) {
+    return static_cast<std::int32_t>(std::clamp(px * kOne, 0.0, 16384.0 * kOne) + 0.5);
+  };
   std::vector<Vertex> verts(vertex_count);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertex_count, 8192),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertex_count, 16384),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                        const Vec3& q = proj[i];
-                        if (!(q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y &&
-                              q.z >= lo.z && q.z <= hi.z))
-                          continue;  // not finite: its triangles are skipped
-                        const double x = frame.x0 + 0.5 * area_w + s * (q.x - mid_u);
-                        const double y = frame.y0 + 0.5 * area_h - s * (q.y - mid_v);
-                        verts[i].x = static_cast<std::int32_t>(std::lround(x * kOne));
-                        verts[i].y = static_cast<std::int32_t>(std::lround(y * kOne));
-                        verts[i].depth = static_cast<float>(dd > 0.0 ? (q.z - lo.z) / dd : 0.5);
-                        verts[i].ok = true;
+                        const Vec3 q = project(mesh.positions[i]);
+                        if (!usable(q)) continue;  // its triangles are skipped
+                        verts[i].x = fixed(frame.x0 + 0.5 * area_w + s * (q.x - mid_u));
+                        verts[i].y = fixed(frame.y0 + 0.5 * area_h - s * (q.y - mid_v));
+                        verts[i].depth = static_cast<float>(dd > 0.0 ? (q.z - ext.lo.z) / dd : 0.5);
                       }
                     });
 
-  // Rasterize in parallel into the z-buffer.
+  // Rasterize in parallel into the z-buffer, noting the (flat, shaded) colour
+  // of every triangle that may show.
+  const auto colour_of = [&](std::size_t t) {
+    const double v = triangle_values[t];
+    const Rgb base = std::isfinite(v) ? colormap_viridis(scale.fraction(v)) : kNoValue;
+    return scaled(base, 0.75 + 0.25 * std::fabs(glm::dot(triangle_normal(mesh, t), cam.toward)));
+  };
+  std::vector<Rgb> colours(tri_count);
   frame.z = std::vector<std::atomic<std::uint64_t>>(
       static_cast<std::size_t>(frame.x1 - frame.x0) * static_cast<std::size_t>(frame.y1 - frame.y0));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tri_count, 4096),
@@ -450,28 +471,21 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
                         SKYLEAF_CHECK_MSG(tri[0] < vertex_count && tri[1] < vertex_count &&
                                               tri[2] < vertex_count,
                                           "triangle " << t << " indexes a missing position");
-                        rasterize(verts[tri[0]], verts[tri[1]], verts[tri[2]],
-                                  static_cast<std::uint32_t>(t), frame);
+                        if (rasterize(verts[tri[0]], verts[tri[1]], verts[tri[2]],
+                                      static_cast<std::uint32_t>(t), frame))
+                          colours[t] = colour_of(t);
                       }
                     });
 
-  // Resolve: the winning triangle's colour, shaded by how squarely it faces us.
+  // Resolve: the colour of the nearest triangle.
   RgbImage image = make_rgb_image(W, H, kWhite);
-  const auto colour_of = [&](std::size_t t) {
-    const double v = triangle_values[t];
-    const Rgb base = std::isfinite(v) ? colormap_viridis(scale.fraction(v)) : kNoValue;
-    return scaled(base, 0.75 + 0.25 * std::fabs(glm::dot(triangle_normal(mesh, t), cam.toward)));
-  };
   std::atomic<std::size_t> drawn{0};
   tbb::parallel_for(frame.y0, frame.y1, [&](int y) {
-    std::size_t last = ~std::size_t{0}, count = 0;
-    Rgb c;
+    std::size_t count = 0;
     for (int x = frame.x0; x < frame.x1; ++x) {
       const std::uint64_t key = frame.at(x, y).load(std::memory_order_relaxed);
       if (key == 0) continue;
-      const std::size_t t = static_cast<std::size_t>(key & 0xffffffffu) - 1;
-      if (t != last) c = colour_of(t), last = t;
-      image.set(x, y, c);
+      image.set(x, y, colours[static_cast<std::size_t>(key & 0xffffffffu) - 1]);
       ++count;
     }
     drawn += count;

@@ -1,0 +1,139 @@
+// `skyleaf score`: plants and a sky in; per-triangle and per-leaf light out.
+#include "commands.h"
+#include "sky_options.h"
+
+#include <skyleaf/error.h>
+#include <skyleaf/score_output.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+namespace skyleaf::cli {
+namespace {
+
+struct ScoreArgs {
+  std::vector<std::string> plants;
+  std::string sky_dir;
+  SkyFlags sky;
+  std::string output = "skyleaf-out";
+  int samples = 1;
+  std::string sides = "two";
+  std::string up = "z";
+  std::string unit = "m";
+  double north_deg = 0.0;
+  std::string receivers;
+  std::optional<std::string> render;
+  std::string view = "az=135,el=30";
+  bool quiet = false;
+};
+
+// Progress on stderr at most every two seconds, for runs long enough to need it.
+class Progress {
+ public:
+  Progress(std::ostream& err, bool quiet, std::string what) : err_(err), quiet_(quiet), what_(std::move(what)) {}
+  void operator()(std::size_t done, std::size_t total) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last_ < std::chrono::seconds(2)) return;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 2.0 && done < total) return;
+    last_ = now;
+    err_ << "  " << what_ << ": lights " << done << "/" << total << ", " << static_cast<int>(elapsed) << " s";
+    if (done < total && done > 0) err_ << ", about " << static_cast<int>(elapsed * static_cast<double>(total - done) / static_cast<double>(done)) << " s left";
+    err_ << "\n";
+  }
+
+ private:
+  std::ostream& err_;
+  bool quiet_;
+  std::string what_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
+  ScoreOptions options;
+  if (a.up != "z" && a.up != "y") throw InputError("--up '" + a.up + "' must be z or y");
+  options.load.up = a.up == "z" ? MeshLoadOptions::Up::kZ : MeshLoadOptions::Up::kY;
+  options.load.unit_to_m = parse_unit(a.unit);
+  if (!std::isfinite(a.north_deg)) throw InputError("--north-deg must be a number");
+  options.load.north_deg = a.north_deg;
+  options.flux.samples = a.samples;
+  if (a.sides != "two" && a.sides != "front") throw InputError("--sides '" + a.sides + "' must be two or front");
+  options.flux.sides = a.sides == "two" ? Sides::kTwo : Sides::kFront;
+  options.receivers = a.receivers;
+  const PlantView view = parse_plant_view(a.view);
+  for (const std::string& p : a.plants)
+    if (!std::filesystem::is_regular_file(p)) throw InputError("plant file '" + p + "' does not exist");
+  if (a.render && !a.render->empty() && a.plants.size() > 1)
+    throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
+
+  // The sky: a directory, or the sky flags (any of them given means inline).
+  SkySource sky;
+  if (!a.sky_dir.empty()) {
+    for (const CLI::Option* o : app.get_options())
+      if (o->get_group().find("Time") == 0 || o->get_group() == "Sky" || o->get_group() == "Lights" ||
+          o->get_group() == "Place")
+        if (o->count() > 0)
+          throw InputError("--sky reads the lights from a directory; it cannot be combined with " + o->get_name());
+    sky = read_sky_directory(a.sky_dir);
+  } else {
+    SkyConditions conditions;
+    DiscretizeOptions discretize;
+    resolve_sky_flags(a.sky, conditions, discretize);
+    sky = sky_source(make_sky(conditions, discretize));
+  }
+
+  for (const std::string& plant : a.plants) {
+    Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());
+    const PlantScore score = score_plant(plant, sky, options, [&](std::size_t d, std::size_t t) { progress(d, t); });
+    ScoreOutputOptions o;
+    o.out_dir = a.output;
+    o.stem = std::filesystem::path(plant).stem().string();
+    o.view = view;
+    if (a.render) o.render = a.render->empty() ? (std::filesystem::path(a.output) / (o.stem + ".png")).string() : *a.render;
+    const std::vector<std::string> files = write_score_outputs(score, sky, options, o);
+    if (a.quiet) continue;
+    const MeshLoadReport& r = score.report;
+    double total = 0.0;
+    for (const LeafFlux& l : score.leaves) total += l.flux_w;
+    out << "skyleaf score: " << plant << ": " << r.faces_in_file << " faces in the file, " << r.faces_scored
+        << " scored, " << (r.faces_in_file - r.faces_scored) << " skipped; " << score.mesh.triangle_count()
+        << " triangles, " << score.leaves.size() << " receiving leaves (" << r.leaf_source << "); "
+        << score.flux.rays << " rays in " << score.seconds.trace << " s\n"
+        << "  intercepted " << total << (sky.relative ? " Lz sr m2" : " W") << " under " << sky.lights.size()
+        << " lights\n";
+    for (const std::string& f : files) out << "  wrote " << f << "\n";
+  }
+}
+
+}  // namespace
+
+void add_score_command(CLI::App& app, Command& command) {
+  auto args = std::make_shared<ScoreArgs>();
+  CLI::App* sub = app.add_subcommand("score", "score plants: per-triangle and per-leaf light under a sky");
+  sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)")->required();
+  sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
+  add_sky_flags(*sub, args->sky);
+  sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
+  const std::string scoring = "Scoring";
+  sub->add_option("--samples,-m", args->samples, "sample points per triangle: 1 (centroid), 4, 9, 16, …")->group(scoring);
+  sub->add_option("--sides", args->sides, "two (default: both faces receive, reported apart) or front")->group(scoring);
+  sub->add_option("--receivers", args->receivers, "regular expression a leaf name must match to receive (default all)")
+      ->group(scoring);
+  const std::string mesh = "Mesh";
+  sub->add_option("--up", args->up, "the file's up axis: z (default) or y")->group(mesh);
+  sub->add_option("--unit", args->unit, "the file's length unit: m (default), cm or mm")->group(mesh);
+  sub->add_option("--north-deg", args->north_deg, "rotate the scene's north clockwise by this, degrees")->group(mesh);
+  const std::string picture = "Picture";
+  sub->add_option("--render", args->render, "write a false-colour PNG by irradiance (no value: OUT/<stem>.png)")
+      ->expected(0, 1)
+      ->group(picture);
+  sub->add_option("--view", args->view, "az=DEG,el=DEG, or top, north, south, east, west")->group(picture);
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
+  sub->callback([args, sub, &command] {
+    command.action = [args, sub](std::ostream& out, std::ostream& err) { run_score(*args, *sub, out, err); };
+  });
+}
+
+}  // namespace skyleaf::cli

@@ -1,0 +1,183 @@
+#include "skyleaf/score_output.h"
+
+#include "skyleaf/atomic_file.h"
+#include "skyleaf/error.h"
+#include "skyleaf/png_io.h"
+#include "skyleaf/sky_summary.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace skyleaf {
+namespace {
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v == 0.0 ? 0.0 : v);
+  return buf;
+}
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+int64_t leaf_id(const Mesh& mesh, uint32_t leaf) {
+  return mesh.leaves[leaf].file_id >= 0 ? mesh.leaves[leaf].file_id : static_cast<int64_t>(leaf);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::vector<double>>> face_properties(const PlantScore& s) {
+  const std::size_t n = s.mesh.triangle_count();
+  std::vector<double> flux(n), irr(n), lit(n), sun(n), sky(n), ground(n), front(n), back(n), rec(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const TriangleFlux& f = s.flux.triangles[t];
+    const double area = triangle_area(s.mesh, t);
+    flux[t] = f.total_w();
+    irr[t] = area > 0.0 ? f.total_w() / area : 0.0;
+    lit[t] = s.flux.sun_excitance_w_m2 > 0.0 ? std::min(1.0, f.sun_seen_w_m2 / s.flux.sun_excitance_w_m2) : 0.0;
+    sun[t] = f.sun_w;
+    sky[t] = f.sky_w;
+    ground[t] = f.ground_w;
+    front[t] = f.front_w;
+    back[t] = f.back_w;
+    rec[t] = s.receiver[t];
+  }
+  return {{"flux_w", flux},       {"irradiance_w_m2", irr}, {"sunlit_fraction", lit},
+          {"flux_sun_w", sun},    {"flux_sky_w", sky},      {"flux_ground_w", ground},
+          {"flux_front_w", front}, {"flux_back_w", back},   {"receiver", rec}};
+}
+
+std::string leaves_csv(const PlantScore& s, const SkySource& sky) {
+  std::ostringstream os;
+  os << "# skyleaf leaves of " << s.plant_path << "\n";
+  if (sky.relative)
+    os << "# relative mode: flux columns are in units of Lz sr m2 and irradiance in Lz sr (relative to the zenith "
+          "radiance Lz = 1), not W and W/m2\n";
+  os << "# flux in W over the whole leaf; irradiance = flux / one-sided leaf area (area_m2; half the triangle area "
+        "for a closed-shell leaf)\n";
+  const bool energy = sky.span_seconds > 0.0 && !sky.relative;
+  os << "leaf_id,name,triangles,area_m2,flux_w,irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,"
+        "flux_back_w,sunlit_fraction,closed_shell"
+     << (energy ? ",energy_j" : "") << "\n";
+  for (const LeafFlux& l : s.leaves) {
+    os << leaf_id(s.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << l.triangles << ',' << num(l.leaf_area_m2) << ','
+       << num(l.flux_w) << ',' << num(l.irradiance_w_m2) << ',' << num(l.flux_sun_w) << ',' << num(l.flux_sky_w) << ','
+       << num(l.flux_ground_w) << ',' << num(l.flux_front_w) << ',' << num(l.flux_back_w) << ','
+       << num(l.sunlit_fraction) << ',' << (l.closed_shell ? 1 : 0);
+    if (energy) os << ',' << num(l.flux_w * sky.span_seconds);
+    os << '\n';
+  }
+  return os.str();
+}
+
+std::string score_summary_json(const PlantScore& s, const SkySource& sky, const ScoreOptions& options,
+                               double write_seconds) {
+  using json = nlohmann::ordered_json;
+  const MeshLoadReport& r = s.report;
+  json j;
+  j["program"] = "skyleaf";
+  j["version"] = skyleaf_version();
+  j["plant"] = s.plant_path;
+  j["inputs"] = {{"sky", sky.origin},
+                 {"samples_per_triangle", options.flux.samples},
+                 {"sides", options.flux.sides == Sides::kTwo ? "two" : "front"},
+                 {"receivers", options.receivers.empty() ? std::string("(all leaves)") : options.receivers},
+                 {"up", options.load.up == MeshLoadOptions::Up::kZ ? "z" : "y"},
+                 {"unit_to_m", options.load.unit_to_m},
+                 {"north_deg", options.load.north_deg},
+                 {"ray_offset_m", s.flux.ray_offset_m},
+                 {"visibility", s.visibility}};
+  j["units"] = sky.relative ? json{{"flux", "Lz sr m2 (relative to the zenith radiance Lz = 1)"},
+                                   {"irradiance", "Lz sr (relative)"}}
+                            : json{{"flux", "W"}, {"irradiance", "W m-2"}, {"energy", "J"}};
+  j["faces"] = {{"in_file", r.faces_in_file},
+                {"scored", r.faces_scored},
+                {"skipped", {{"zero_area", r.skipped_zero_area},
+                             {"repeated_index", r.skipped_repeated_index},
+                             {"too_few_corners", r.skipped_too_few_corners}}},
+                {"polygons_triangulated", r.polygons_triangulated},
+                {"faces_straddling_labels", r.faces_straddling_labels}};
+  std::size_t lights[3] = {0, 0, 0};
+  for (const Light& l : sky.lights) ++lights[static_cast<int>(l.kind)];
+  std::size_t closed = 0;
+  for (const LeafFlux& l : s.leaves) closed += l.closed_shell;
+  j["counts"] = {{"vertices", r.vertices},
+                 {"triangles", s.mesh.triangle_count()},
+                 {"receiver_triangles", s.receiver_triangles},
+                 {"leaves", s.mesh.leaves.size()},
+                 {"receiving_leaves", s.leaves.size()},
+                 {"closed_shell_leaves", closed},
+                 {"leaf_source", r.leaf_source},
+                 {"lights", {{"sky", lights[0]}, {"sun", lights[1]}, {"ground", lights[2]}}},
+                 {"rays", s.flux.rays},
+                 {"pairs_facing_away", s.flux.pairs_skipped}};
+  if (!r.warnings.empty()) j["warnings"] = r.warnings;
+  j["seconds"] = {{"load", s.seconds.load},
+                  {"bvh", s.seconds.bvh},
+                  {"trace", s.seconds.trace},
+                  {"aggregate", s.seconds.aggregate},
+                  {"write", write_seconds}};
+  j["rays_per_second"] = s.seconds.trace > 0.0 ? static_cast<double>(s.flux.rays) / s.seconds.trace : 0.0;
+  double total = 0.0, sun = 0.0, skyf = 0.0, ground = 0.0, area = 0.0;
+  for (const LeafFlux& l : s.leaves) {
+    total += l.flux_w;
+    sun += l.flux_sun_w;
+    skyf += l.flux_sky_w;
+    ground += l.flux_ground_w;
+    area += l.leaf_area_m2;
+  }
+  j["total"] = {{"flux_w", total},
+                {"flux_sun_w", sun},
+                {"flux_sky_w", skyf},
+                {"flux_ground_w", ground},
+                {"leaf_area_m2", area},
+                {"mean_irradiance_w_m2", area > 0.0 ? total / area : 0.0}};
+  if (sky.span_seconds > 0.0 && !sky.relative) {
+    j["total"]["span_seconds"] = sky.span_seconds;
+    j["total"]["energy_j"] = total * sky.span_seconds;
+  }
+  const std::string text = j.dump(2);
+  SKYLEAF_CHECK_MSG(text.find("null") == std::string::npos, "a non-finite number reached the summary");
+  return text + "\n";
+}
+
+std::vector<std::string> write_score_outputs(const PlantScore& s, const SkySource& sky, const ScoreOptions& options,
+                                             const ScoreOutputOptions& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  make_directories(out.out_dir);
+  const std::filesystem::path base(out.out_dir);
+  std::vector<std::string> written;
+  const std::string ply = (base / (out.stem + ".ply")).string();
+  const std::vector<std::pair<std::string, std::vector<double>>> props = face_properties(s);
+  write_scored_ply(ply, s.mesh, props, true);
+  written.push_back(ply);
+  const std::string leaves = (base / (out.stem + ".leaves.csv")).string();
+  write_text_atomically(leaves, leaves_csv(s, sky));
+  written.push_back(leaves);
+  if (out.render) {
+    std::vector<double> values = props[1].second;  // irradiance
+    for (std::size_t t = 0; t < values.size(); ++t)
+      if (!s.receiver[t]) values[t] = std::numeric_limits<double>::quiet_NaN();
+    PlantRenderStyle style;
+    style.title = std::filesystem::path(s.plant_path).filename().string() + ": irradiance per triangle";
+    style.units = sky.relative ? "Lz sr" : "W/m2";
+    write_png(*out.render, render_plant(s.mesh, values, out.view, style));
+    written.push_back(*out.render);
+  }
+  const std::string summary = (base / (out.stem + ".summary.json")).string();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_text_atomically(summary, score_summary_json(s, sky, options, seconds));
+  written.push_back(summary);
+  return written;
+}
+
+}  // namespace skyleaf

@@ -1,0 +1,40 @@
+#pragma once
+/// The files of `skyleaf score` for one plant: OUT/<stem>.ply (the mesh with per-face
+/// results), OUT/<stem>.leaves.csv (one row per leaf), OUT/<stem>.summary.json, and
+/// optionally a false-colour PNG. Each is written atomically.
+#include "skyleaf/plant_render.h"
+#include "skyleaf/score.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace skyleaf {
+
+/// The per-face properties written to the PLY, by name, one value per triangle:
+/// flux_w, irradiance_w_m2, sunlit_fraction, flux_sun_w, flux_sky_w, flux_ground_w,
+/// flux_front_w, flux_back_w, receiver (1/0). Non-receivers hold 0.
+std::vector<std::pair<std::string, std::vector<double>>> face_properties(const PlantScore& score);
+
+/// The leaves table text. Columns: leaf_id,name,triangles,area_m2,flux_w,
+/// irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,flux_back_w,
+/// sunlit_fraction,closed_shell[,energy_j]; energy over the span when it is known.
+/// In relative mode a comment line says the units are relative to Lz.
+std::string leaves_csv(const PlantScore& score, const SkySource& sky);
+
+/// The run summary text (JSON).
+std::string score_summary_json(const PlantScore& score, const SkySource& sky, const ScoreOptions& options,
+                               double write_seconds);
+
+struct ScoreOutputOptions {
+  std::string out_dir;
+  std::string stem;                   ///< output file names without extension
+  std::optional<std::string> render;  ///< PNG path to render to (none: no picture)
+  PlantView view;
+};
+
+/// Writes every output; returns the paths written. Throws IoError.
+std::vector<std::string> write_score_outputs(const PlantScore& score, const SkySource& sky, const ScoreOptions& options,
+                                             const ScoreOutputOptions& out);
+
+}  // namespace skyleaf

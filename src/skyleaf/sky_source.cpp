@@ -1,0 +1,53 @@
+#include "skyleaf/sky_source.h"
+
+#include "skyleaf/error.h"
+#include "skyleaf/lights_io.h"
+#include "skyleaf/sky_summary.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace skyleaf {
+
+SkySource read_sky_directory(const std::string& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError("--sky '" + dir + "' is not a directory made by 'skyleaf sky'");
+  SkySource s;
+  s.origin = dir;
+  const std::string lights = (std::filesystem::path(dir) / "lights.csv").string();
+  if (!std::filesystem::exists(lights)) throw InputError("--sky '" + dir + "' has no lights.csv");
+  const LightsFile file = read_lights_csv(lights);
+  s.lights = file.lights;
+  s.relative = file.relative;
+  const std::string json_path = (std::filesystem::path(dir) / "sky.json").string();
+  std::ifstream in(json_path, std::ios::binary);
+  if (!in) return s;
+  std::ostringstream text;
+  text << in.rdbuf();
+  s.summary_json = text.str();
+  try {
+    const nlohmann::json j = nlohmann::json::parse(s.summary_json);
+    const nlohmann::json& e = j.at("energy");
+    if (e.contains("seconds")) s.span_seconds = e.at("seconds").get<double>();
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(json_path + ": not valid JSON: " + e.what());
+  } catch (const nlohmann::json::exception&) {
+    // A relative sky or an instant has no span: no energy.
+  }
+  return s;
+}
+
+SkySource sky_source(const Sky& sky) {
+  SkySource s;
+  s.lights = sky.lights;
+  s.relative = sky.conditions.relative;
+  if (sky.conditions.timing == SunTiming::kSpan)
+    s.span_seconds = sky.conditions.to.unix_seconds - sky.conditions.from.unix_seconds;
+  s.origin = "inline";
+  s.summary_json = sky_summary_json(sky);
+  return s;
+}
+
+}  // namespace skyleaf
