@@ -387,14 +387,17 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
   const int title_scale = text_width(style.title, 3) <= W - 2 * kPad ? 3 : kTextScale;
   const int top = kPad + (style.title.empty() ? 0 : text_height(title_scale) + 14);
   const int bar_top = top + 8;
-  const int bar_bottom = H - kPad - kCompassHeight - 16 - (any_missing ? line + 12 : 0);
+  const int swatch_h = any_missing ? line + 12 : 0;
+  const bool compass = H - kPad - kCompassHeight - 16 - swatch_h - bar_top >= 120;  // room for both?
+  const int bar_bottom = H - kPad - swatch_h - (compass ? kCompassHeight + 16 : 0);
   const int bar_h = std::max(bar_bottom - bar_top, 40);
   const int units_scale = text_width(style.units, kTextScale) <= bar_h ? kTextScale : 1;
   int label_w = 0;
   for (const AxisTick& t : ticks) label_w = std::max(label_w, text_width(t.label, kTextScale));
   const int units_w = style.units.empty() ? 0 : 12 + text_height(units_scale);
   const std::string missing_label = "no value";
-  const int column = std::max({kBarWidth + kTickLength + 6 + label_w + units_w, kCompassWidth,
+  const int column = std::max({kBarWidth + kTickLength + 6 + label_w + units_w,
+                               compass ? kCompassWidth : 0,
                                any_missing ? kBarWidth + 8 + text_width(missing_label, kTextScale) : 0});
   const int bar_x = W - kPad - column;
 
@@ -525,7 +528,7 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
     draw_text(image, bar_x + kBarWidth + 8, below + 1, missing_label, kInk, kTextScale);
     below += line + 12;
   }
-  draw_compass(image, bar_x, std::max(below, H - kPad - kCompassHeight), cam, view);
+  if (compass) draw_compass(image, bar_x, std::max(below, H - kPad - kCompassHeight), cam, view);
   return image;
 }
 
