@@ -7,12 +7,19 @@
 // epsilon (1e-6 × the canopy's bounding radius) along the normal, flipped to the side
 // facing the light, as the integrator does. Rays are cut into chunks of 4096 that TBB
 // spreads over its default thread count; each chunk is one VisibilityQuery::occluded
-// call. items/s is rays per second; "occluded" is the fraction of rays that hit a leaf.
+// call, with t_far = 2 × radius + 4 × offset as the integrator uses. items/s is rays per
+// second of wall time; "Mrays_per_cpu_s" divides by the process CPU time instead, which
+// stays meaningful when other jobs share the cores; "occluded" is the fraction of rays
+// that hit a leaf.
 //
 // Names: occlusion/<mode>/<order>/<N>, with order "morton" (origins sorted along a
 // Z curve) or "random" (triangle order, which for this generator is spatially random).
-// The 1 M-leaf runs are named large/... and are skipped unless a --benchmark_filter is
-// given, e.g. --benchmark_filter=large/occlusion/stream/ (about a minute each mode).
+// The default run (N = 10 k) takes well under 2 minutes. Runs with N ≥ 100 k are named
+// large/... and only run when a --benchmark_filter selects them, e.g.
+//   skyleaf_bench --benchmark_filter='large/occlusion/.*/1000000'
+// (about 10 s per benchmark for 1 M leaves on 2 idle cores, ~1 GB of memory).
+//
+// This file also provides main() for the whole skyleaf_bench suite.
 #include "skyleaf/mesh.h"
 #include "skyleaf/morton_order.h"
 #include "skyleaf/visibility.h"
@@ -25,9 +32,9 @@
 
 #include <array>
 #include <atomic>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -89,12 +96,20 @@ std::vector<Vec3> hemisphere_directions(int count) {
   return dirs;
 }
 
+/// CPU time of the whole process (all threads), seconds.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 /// A canopy with its ray sample points in both orders and a scene, built once per N.
 struct Canopy {
   Mesh mesh;
   std::vector<Vec3> centroid_random, normal_random;  // triangle order
   std::vector<Vec3> centroid_morton, normal_morton;  // Morton order of the centroids
   double offset = 0.0;
+  double t_far = 0.0;
   std::unique_ptr<EmbreeScene> scene;
 };
 
@@ -113,7 +128,9 @@ Canopy& canopy(std::size_t n) {
       c.centroid_morton.push_back(c.centroid_random[i]);
       c.normal_morton.push_back(c.normal_random[i]);
     }
-    c.offset = kOffsetFraction * mesh_bounds(c.mesh).radius();
+    const double radius = mesh_bounds(c.mesh).radius();
+    c.offset = kOffsetFraction * radius;
+    c.t_far = 2.0 * radius + 4.0 * c.offset;  // as the integrator: the whole bounding sphere
     c.scene = std::make_unique<EmbreeScene>(c.mesh);
   }
   return *slot;
@@ -121,7 +138,7 @@ Canopy& canopy(std::size_t n) {
 
 /// One pass: every leaf, every direction. Returns the number of occluded rays.
 std::size_t cast_all(const EmbreeScene& scene, const std::vector<Vec3>& centroids, const std::vector<Vec3>& normals,
-                     const std::vector<Vec3>& directions, double offset) {
+                     const std::vector<Vec3>& directions, double offset, double t_far) {
   struct Scratch {
     std::vector<Vec3> origins = std::vector<Vec3>(kChunk);
     std::vector<uint8_t> occluded = std::vector<uint8_t>(kChunk);
@@ -138,7 +155,7 @@ std::size_t cast_all(const EmbreeScene& scene, const std::vector<Vec3>& centroid
         const double side = glm::dot(nrm, dir) >= 0.0 ? offset : -offset;  // lit side of the leaf
         s.origins[k] = centroids[r.begin() + k] + side * nrm;
       }
-      scene.occluded(s.origins.data(), m, dir, std::numeric_limits<double>::infinity(), s.occluded.data());
+      scene.occluded(s.origins.data(), m, dir, t_far, s.occluded.data());
       std::size_t hits = 0;
       for (std::size_t k = 0; k < m; ++k) hits += s.occluded[k];
       total.fetch_add(hits, std::memory_order_relaxed);
@@ -154,12 +171,15 @@ void occlusion_benchmark(benchmark::State& state, std::size_t n, OcclusionMode m
   const auto& centroids = morton ? c.centroid_morton : c.centroid_random;
   const auto& normals = morton ? c.normal_morton : c.normal_random;
   std::size_t occluded = 0;
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
-    occluded = cast_all(*c.scene, centroids, normals, dirs, offset_scale * c.offset);
+    occluded = cast_all(*c.scene, centroids, normals, dirs, offset_scale * c.offset, c.t_far);
     benchmark::DoNotOptimize(occluded);
   }
+  const double cpu = process_cpu_seconds() - cpu_start;
   const double rays_per_pass = static_cast<double>(n) * kDirections;
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n * kDirections));
+  state.counters["Mrays_per_cpu_s"] = rays_per_pass * static_cast<double>(state.iterations()) / cpu / 1e6;
   state.counters["occluded"] = static_cast<double>(occluded) / rays_per_pass;
   state.counters["threads"] = tbb::info::default_concurrency();
 }
@@ -195,8 +215,14 @@ void options_benchmark(benchmark::State& state, std::size_t n, EmbreeSceneOption
   Canopy& c = canopy(n);
   const EmbreeScene scene(c.mesh, options);
   const std::vector<Vec3> dirs = hemisphere_directions(kDirections);
-  for (auto _ : state) benchmark::DoNotOptimize(cast_all(scene, c.centroid_morton, c.normal_morton, dirs, c.offset));
+  const double cpu_start = process_cpu_seconds();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cast_all(scene, c.centroid_morton, c.normal_morton, dirs, c.offset, c.t_far));
+  }
+  const double cpu = process_cpu_seconds() - cpu_start;
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n * kDirections));
+  state.counters["Mrays_per_cpu_s"] =
+      static_cast<double>(n) * kDirections * static_cast<double>(state.iterations()) / cpu / 1e6;
 }
 
 const char* quality_name(BvhQuality q) {
@@ -213,7 +239,7 @@ void register_all() {
                                               OcclusionMode::kPacket8, OcclusionMode::kPacket16,
                                               OcclusionMode::kStream,  OcclusionMode::kStreamCoherent};
   for (std::size_t n : {std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
-    const std::string prefix = n >= 1000000 ? "large/" : "";
+    const std::string prefix = n >= 100000 ? "large/" : "";
     const std::string suffix = "/" + std::to_string(n);
     for (BvhQuality q : {BvhQuality::kLow, BvhQuality::kMedium, BvhQuality::kHigh}) {
       benchmark::RegisterBenchmark((prefix + "build/" + quality_name(q) + suffix).c_str(), build_benchmark, n, q, false)
@@ -259,7 +285,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   skyleaf::register_all();
-  // Without an explicit filter, leave out the 1 M-leaf canopy (minutes, ~1 GB).
+  // Without an explicit filter, leave out the 100 k and 1 M canopies (minutes, ~1 GB).
   const std::string filter = benchmark::GetBenchmarkFilter();
   if (filter.empty() || filter == "." || filter == "all") benchmark::SetBenchmarkFilter("-^large/");
   benchmark::RunSpecifiedBenchmarks();

@@ -487,6 +487,10 @@ TEST(MeshIoErrors, IndexOutOfRange) {
   expect_input_error(dir / "oob.ply", ":22: face 2 (0-based): vertex index 60 is out of range");
   write_file(dir / "oob_bin.ply", binary_ply(false, kSquare, {{0, 1, 2}, {0, 2, 3}, {4, 5, 7}}));
   expect_input_error(dir / "oob_bin.ply", "face 2 (element index, 0-based): vertex index 7 is out of range");
+  write_file(dir / "novert.ply",
+             "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
+             "element face 1\nproperty list uchar int vertex_indices\nend_header\n3 0 1 2\n");
+  expect_input_error(dir / "novert.ply", ":10: face 0 (0-based): vertex index 0 is out of range; the file has 0 vertices");
 }
 
 TEST(MeshIoErrors, NonFiniteVertex) {

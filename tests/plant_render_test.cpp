@@ -218,9 +218,12 @@ TEST(PlantRender, LogScaleWithZeros) {
   PlantRenderStyle log;
   log.log_scale = true;
   const RgbImage image = render_plant(m, {0, 0, 1, 1, 10, 10, 100, 100}, top(), log);
-  EXPECT_FALSE(find(image, {colormap_viridis(0.0)}).empty());
+  const Box lowest = find(image, {colormap_viridis(0.0)});  // 0 and 1
+  const Box highest = find(image, {colormap_viridis(1.0)});  // 100, the easternmost
+  ASSERT_FALSE(lowest.empty());
+  ASSERT_FALSE(highest.empty());
+  EXPECT_GT(highest.x0, lowest.x1);  // from above, east is on the right
   EXPECT_FALSE(find(image, {colormap_viridis(0.5)}).empty());
-  EXPECT_FALSE(find(image, {colormap_viridis(1.0)}).empty());
   EXPECT_NO_THROW(render_plant(m, std::vector<double>(8, 0.0), top(), log));
   log.min_value = 0.0;
   EXPECT_THROW(render_plant(m, std::vector<double>(8, 1.0), top(), log), InputError);

@@ -5,6 +5,7 @@
 #include "skyleaf/error.h"
 #include "skyleaf/plant_generator_internal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>

@@ -66,10 +66,11 @@ struct RosetteParams {
 /// first_leaf_height)·(k/(n − 1))^0.85 (n = leaf_count), points to azimuth
 /// first_azimuth_deg + 180°·k (± jitter), has length max_leaf_length·(0.4 + 0.6·g(x)),
 /// g(x) = exp(−((x − 0.6)/0.33)²), x = (k + 0.5)/n (longest around the ear) and widest
-/// width max_leaf_width·(0.65 + 0.35·g(x)). Its midrib leaves the stem at an elevation
-/// that grows linearly from bottom_elevation_deg (lowest leaf) to top_elevation_deg and
-/// bends down by droop·(s/L)^1.6 at arc length s, the droop growing from top_droop_deg
-/// to bottom_droop_deg — but never so far that the leaf comes within 2 cm of the ground.
+/// width max_leaf_width·(0.65 + 0.35·g(x)) (length, width and droop each ± size_jitter).
+/// Its midrib leaves the stem at an elevation linear in k from bottom_elevation_deg
+/// (lowest leaf) to top_elevation_deg and bends down by droop·(s/L)^1.6 at arc length s,
+/// the droop linear from bottom_droop_deg to top_droop_deg — but never so far that the
+/// leaf comes within 2 cm of the ground (the droop is reduced until it clears).
 struct MaizeParams {
   int leaf_count = 12;                ///< leaves, 1–40
   double stem_height = 1.6;           ///< m, the stem from z = 0 (tassel not modelled), > 0
@@ -127,8 +128,10 @@ struct ShrubParams {
 /// (spherical leaf angles for 90°) facing up. The other kinds lay copies of one plant
 /// (built from `rosette`/`maize`/`shrub` with `seed`) on a jittered grid, each turned by
 /// a random angle about its own vertical axis. The count of leaves or plants is the one
-/// closest to target_triangles; for copies that is within half a plant of the target.
-/// The plot is centred on the origin.
+/// closest to target_triangles; for copies that is within half a plant of the target
+/// (within 5 % once the target is ≥ 10 plants). The plot is centred on the origin; copies
+/// have their bases in it (their leaves may reach over its edge) and fill the grid row by
+/// row from the south-west, so the last row may be partly empty.
 struct CanopyParams {
   enum class Kind { kLeaves, kRosette, kMaize, kShrub };
   Kind kind = Kind::kLeaves;

@@ -3,6 +3,7 @@
 #include "skyleaf/plant_generator.h"
 #include "skyleaf/plant_generator_internal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 

@@ -45,17 +45,11 @@ std::string describe(double v) {
 // The colour scale: value → position 0..1 along the bar (as in scalar_map.cpp).
 struct Scale {
   bool log = false;
-  double lo = 0.0;
-  double hi = 1.0;
-
+  double lo = 0.0, hi = 1.0;
   double fraction(double v) const {
-    double f;
-    if (log) {
-      if (!(v > 0.0)) return 0.0;  // zero and negatives: the lowest colour
-      f = (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo));
-    } else {
-      f = (v - lo) / (hi - lo);
-    }
+    if (log && !(v > 0.0)) return 0.0;  // zero and negatives: the lowest colour
+    const double f = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                         : (v - lo) / (hi - lo);
     return std::clamp(f, 0.0, 1.0);
   }
 };
@@ -82,7 +76,7 @@ Scale choose_scale(const PlantRenderStyle& style, double data_lo, double data_hi
                      " is not clearly below max_value " + describe(style.max_value));
   Scale s;
   s.log = style.log_scale;
-  if (s.log) s.lo = 1.0, s.hi = 10.0;
+  if (s.log) { s.lo = 1.0; s.hi = 10.0; }  // default: one decade
   if (have_data) {
     s.lo = data_lo;
     s.hi = data_hi;
@@ -169,7 +163,7 @@ bool rasterize(Vertex a, Vertex b, Vertex c, std::uint32_t id, Frame& f) {
   if (a.x == kNoVertex || b.x == kNoVertex || c.x == kNoVertex) return false;
   std::int64_t area = edge(a, b, c.x, c.y);
   if (area == 0) return false;  // degenerate on screen (or seen edge-on)
-  if (area < 0) {         // two-sided: orient every triangle the same way
+  if (area < 0) {               // two-sided: orient every triangle the same way
     std::swap(b, c);
     area = -area;
   }
@@ -305,15 +299,12 @@ PlantView parse_plant_view(const std::string& text) {
       s += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (s.empty()) throw fail("empty");
   static const std::pair<const char*, double> kSides[] = {
-      {"north", 0.0}, {"n", 0.0},       {"ne", 45.0},  {"northeast", 45.0}, {"east", 90.0},
-      {"e", 90.0},    {"se", 135.0},    {"southeast", 135.0}, {"south", 180.0}, {"s", 180.0},
-      {"sw", 225.0},  {"southwest", 225.0}, {"west", 270.0}, {"w", 270.0}, {"nw", 315.0},
-      {"northwest", 315.0}};
+      {"north", 0}, {"n", 0}, {"ne", 45}, {"northeast", 45}, {"east", 90}, {"e", 90},
+      {"se", 135}, {"southeast", 135}, {"south", 180}, {"s", 180}, {"sw", 225},
+      {"southwest", 225}, {"west", 270}, {"w", 270}, {"nw", 315}, {"northwest", 315}};
   PlantView view;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    std::size_t comma = s.find(',', start);
-    if (comma == std::string::npos) comma = s.size();
+  for (std::size_t start = 0; start <= s.size();) {
+    const std::size_t comma = std::min(s.find(',', start), s.size());
     const std::string item = s.substr(start, comma - start);
     start = comma + 1;
     if (item.empty()) throw fail("empty item");
@@ -407,7 +398,7 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
   frame.x1 = std::max(frame.x0 + 1, bar_x - 24);
   frame.y1 = std::max(frame.y0 + 1, H - kPad);
 
-  // Project the vertices and fit their extent into the drawing area.
+  // Project the triangles' corners and fit their extent into the drawing area.
   const Camera cam = make_camera(view);
   struct Extent {
     Vec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
@@ -419,14 +410,16 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
     return std::fabs(q.x) <= 1e30 && std::fabs(q.y) <= 1e30 && std::fabs(q.z) <= 1e30;
   };
   const Extent ext = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, vertex_count, 16384), Extent{},
+      tbb::blocked_range<std::size_t>(0, tri_count, 8192), Extent{},
       [&](const tbb::blocked_range<std::size_t>& r, Extent e) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          const Vec3 q = project(mesh.positions[i]);
-          if (!usable(q)) continue;
-          e.lo = glm::min(e.lo, q);
-          e.hi = glm::max(e.hi, q);
-        }
+        for (std::size_t t = r.begin(); t != r.end(); ++t)
+          for (const std::uint32_t i : mesh.triangles[t]) {
+            SKYLEAF_CHECK_MSG(i < vertex_count, "triangle " << t << " indexes missing position " << i);
+            const Vec3 q = project(mesh.positions[i]);
+            if (!usable(q)) continue;
+            e.lo = glm::min(e.lo, q);
+            e.hi = glm::max(e.hi, q);
+          }
         return e;
       },
       [](Extent x, const Extent& y) {
@@ -471,9 +464,6 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t t = r.begin(); t != r.end(); ++t) {
                         const auto& tri = mesh.triangles[t];
-                        SKYLEAF_CHECK_MSG(tri[0] < vertex_count && tri[1] < vertex_count &&
-                                              tri[2] < vertex_count,
-                                          "triangle " << t << " indexes a missing position");
                         if (rasterize(verts[tri[0]], verts[tri[1]], verts[tri[2]],
                                       static_cast<std::uint32_t>(t), frame))
                           colours[t] = colour_of(t);

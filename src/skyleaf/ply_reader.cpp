@@ -446,7 +446,8 @@ RawMesh read_ply(const std::string& path, const std::string& bytes, bool want_ex
               if (&prop != corners) continue;
               if (v.i < 0 || static_cast<uint64_t>(v.i) >= vertex->count)
                 fail(path, in.line(), in.where() + ": vertex index " + std::to_string(v.i) +
-                                          " is out of range; expected 0 to " + std::to_string(vertex->count - 1));
+                                          " is out of range; the file has " + std::to_string(vertex->count) +
+                                          " vertices (indices from 0)");
               raw.corners.push_back(static_cast<uint32_t>(v.i));
             }
             continue;

@@ -169,7 +169,7 @@ std::vector<std::string> write_score_outputs(const PlantScore& s, const SkySourc
       if (!s.receiver[t]) values[t] = std::numeric_limits<double>::quiet_NaN();
     PlantRenderStyle style;
     style.title = std::filesystem::path(s.plant_path).filename().string() + ": irradiance per triangle";
-    style.units = sky.relative ? "Lz sr" : "W/m2";
+    style.units = sky.relative ? "Lz sr" : "W/m\xC2\xB2";
     write_png(*out.render, render_plant(s.mesh, values, out.view, style));
     written.push_back(*out.render);
   }

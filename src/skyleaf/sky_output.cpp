@@ -75,7 +75,7 @@ std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& di
     ScalarMapStyle style;
     style.title = std::string(m.quantity) + ", " + sky.conditions.model.name() + ", p = " +
                   std::to_string(sky.options.lights);
-    style.units = rel ? "Lz" : "W/m2/sr";
+    style.units = rel ? "Lz" : "W/m\xC2\xB2/sr";
     write_png(path(m.png), render_scalar_map(m.map.image, m.map.mask, style));
     written.push_back(path(m.png));
   }

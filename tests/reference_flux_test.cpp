@@ -1,0 +1,331 @@
+#include "skyleaf/reference_flux.h"
+
+#include "skyleaf/brute_force_occluder.h"
+#include "skyleaf/error.h"
+#include "skyleaf/leaf_table.h"
+#include "skyleaf/sky.h"
+#include "skyleaf/visibility.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstring>
+#include <random>
+
+namespace skyleaf {
+namespace {
+
+// Builds meshes in code: each add_* call appends one leaf.
+struct SceneBuilder {
+  Mesh mesh;
+  // A parallelogram leaf corner + u·e1 + v·e2, (u, v) ∈ [0, 1]², split into k × k
+  // quads of two triangles each, front face along e1 × e2.
+  uint32_t add_patch(const Vec3& corner, const Vec3& e1, const Vec3& e2, int k, const std::string& name) {
+    const uint32_t leaf = static_cast<uint32_t>(mesh.leaves.size());
+    mesh.leaves.push_back({name, -1, true});
+    const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
+    const uint32_t row = static_cast<uint32_t>(k + 1);
+    for (int j = 0; j <= k; ++j)
+      for (int i = 0; i <= k; ++i) mesh.positions.push_back(corner + (double(i) / k) * e1 + (double(j) / k) * e2);
+    for (uint32_t j = 0; j < static_cast<uint32_t>(k); ++j)
+      for (uint32_t i = 0; i < static_cast<uint32_t>(k); ++i) {
+        const uint32_t v = base + j * row + i;
+        for (const std::array<uint32_t, 3>& t :
+             {std::array<uint32_t, 3>{v, v + 1, v + row + 1}, std::array<uint32_t, 3>{v, v + row + 1, v + row}}) {
+          mesh.triangles.push_back(t);
+          mesh.triangle_leaf.push_back(leaf);
+          mesh.triangle_source_face.push_back(static_cast<uint32_t>(mesh.triangle_source_face.size()));
+        }
+      }
+    return leaf;
+  }
+  // A horizontal square of side s centred at c, front face up, two triangles.
+  uint32_t add_square(const Vec3& c, double s, const std::string& name) {
+    return add_patch(c - Vec3{0.5 * s, 0.5 * s, 0.0}, {s, 0, 0}, {0, s, 0}, 1, name);
+  }
+  // A square of side s centred at c, tilted by beta about the y axis (its normal leans east).
+  uint32_t add_tilted(const Vec3& c, double s, double beta, const std::string& name) {
+    const Vec3 e1{std::cos(beta) * s, 0.0, -std::sin(beta) * s}, e2{0.0, s, 0.0};
+    return add_patch(c - 0.5 * e1 - 0.5 * e2, e1, e2, 1, name);
+  }
+};
+
+Sky uniform_relative_sky() {
+  SkyConditions c;
+  c.model = parse_sky_model("uniform");
+  c.relative = true;
+  DiscretizeOptions o;
+  o.lights = 4;  // the reference ignores the faces
+  o.ground = GroundRule::kNone;
+  return make_sky(c, o);
+}
+
+// CIE 12 with the Bird clear-sky sun, Wageningen, 21 June 2026 10:00 UTC.
+Sky clear_summer_sky(int p) {
+  SkyConditions c;
+  c.model = parse_sky_model("cie:12");
+  c.site = {51.97, 5.67, 0.0};
+  c.timing = SunTiming::kInstant;
+  c.at = parse_utc_time("2026-06-21T10:00Z");
+  DiscretizeOptions o;
+  o.lights = p;
+  return make_sky(c, o);
+}
+
+ReferenceOptions reference_options(int n, ReferenceGround ground) {
+  ReferenceOptions o;
+  o.samples_per_side = n;
+  o.ground = ground;
+  return o;
+}
+
+double side_se(const Mesh& mesh, const ReferenceResult& r, uint32_t leaf, bool front) {
+  double v = 0.0;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (mesh.triangle_leaf[t] == leaf) {
+      const double se = front ? r.triangles[t].front_se_w : r.triangles[t].back_se_w;
+      v += se * se;
+    }
+  return std::sqrt(v);
+}
+
+TEST(ReferenceFlux, UnshadedHorizontalLeafUnderUniformSkyGetsPiA) {
+  SceneBuilder s;
+  s.add_square({0, 0, 0}, 0.1, "leaf");
+  const BruteForceOccluder occ(s.mesh);
+  const ReferenceResult r =
+      compute_reference_flux(s.mesh, {}, uniform_relative_sky(), occ, reference_options(4096, ReferenceGround::kNone));
+  ASSERT_EQ(r.leaves.size(), 1u);
+  const LeafReference& leaf = r.leaves[0];
+  const double expected = kPi * 0.01;
+  EXPECT_LT(leaf.relative_se(), 0.01);
+  // Cosine-weighted sampling is the perfect importance sampling of a uniform sky seen
+  // unshaded: every sample weighs exactly π, so the standard error is 0 and the
+  // estimate exact up to rounding.
+  EXPECT_NEAR(leaf.flux_w, expected, std::max(4.0 * leaf.se_w, 1e-12 * expected));
+  EXPECT_EQ(leaf.back_w, 0.0);
+  EXPECT_EQ(r.samples, 2u * 2u * 4096u);
+  EXPECT_EQ(r.rays, 2u * 4096u) << "the back sees only the (absent) ground: no rays";
+}
+
+TEST(ReferenceFlux, TiltedLeafGetsTheViewFactorShares) {
+  const double beta = deg_to_rad(40.0), area = 0.01;
+  SceneBuilder s;
+  s.add_tilted({0, 0, 0}, 0.1, beta, "tilted");
+  const BruteForceOccluder occ(s.mesh);
+  const ReferenceResult r =
+      compute_reference_flux(s.mesh, {}, uniform_relative_sky(), occ, reference_options(4096, ReferenceGround::kNone));
+  const LeafReference& leaf = r.leaves[0];
+  const double front = kPi * (1 + std::cos(beta)) / 2 * area, back = kPi * (1 - std::cos(beta)) / 2 * area;
+  const double se_front = side_se(s.mesh, r, 0, true), se_back = side_se(s.mesh, r, 0, false);
+  EXPECT_GT(se_front, 0.0);
+  EXPECT_LT(se_front, 0.01 * front);
+  EXPECT_NEAR(leaf.front_w, front, 4 * se_front);
+  EXPECT_NEAR(leaf.back_w, back, 4 * se_back);
+  EXPECT_NEAR(leaf.flux_w, kPi * area, 4 * leaf.se_w);
+}
+
+TEST(ReferenceFlux, TiltedLeafGroundIsotropicAgainstSingleLight) {
+  // b·E_h over a plane of tilt β: (1 − cos β)/2 on the upper face and (1 + cos β)/2 on
+  // the lower one from a Lambertian ground; max(0, ∓cos β) from one upward light.
+  const double beta = deg_to_rad(55.0), area = 0.01;
+  SceneBuilder s;
+  s.add_tilted({0, 0, 0}, 0.1, beta, "tilted");
+  const BruteForceOccluder occ(s.mesh);
+  SkyConditions c;
+  c.model = parse_sky_model("uniform");
+  c.relative = true;
+  const Sky sky = make_sky(c, DiscretizeOptions{});
+  const double ground_e = sky.options.albedo * sky.budget.global_horizontal;
+  ASSERT_NEAR(ground_e, 0.2 * kPi, 1e-9);
+  const ReferenceResult iso = compute_reference_flux(s.mesh, {}, sky, occ, reference_options(4096, ReferenceGround::kIsotropic));
+  EXPECT_NEAR(iso.ground_radiance, ground_e / kPi, 1e-15);
+  EXPECT_NEAR(iso.leaves[0].ground_w, ground_e * area, 4 * iso.leaves[0].ground_se_w);
+  EXPECT_GT(iso.leaves[0].ground_se_w, 0.0);
+  const ReferenceResult one = compute_reference_flux(s.mesh, {}, sky, occ, reference_options(256, ReferenceGround::kSingleLight));
+  EXPECT_NEAR(one.leaves[0].ground_w, ground_e * std::cos(beta) * area, 1e-12) << "a delta, shadow-tested exactly";
+  EXPECT_EQ(one.leaves[0].ground_se_w, 0.0);
+  // The sky part does not depend on the ground rule (same streams, same samples above).
+  EXPECT_EQ(one.leaves[0].sky_w, iso.leaves[0].sky_w);
+}
+
+TEST(ReferenceFlux, LeafUnderALowWideRoofGetsAlmostNothingFromTheSky) {
+  SceneBuilder s;
+  s.add_square({0, 0, 0}, 0.1, "leaf");
+  s.add_square({0, 0, 0.002}, 1.0, "roof");
+  const std::vector<uint8_t> receiver = {1, 1, 0, 0};
+  const BruteForceOccluder occ(s.mesh);
+  const ReferenceResult r =
+      compute_reference_flux(s.mesh, receiver, uniform_relative_sky(), occ, reference_options(4096, ReferenceGround::kNone));
+  ASSERT_EQ(r.leaves.size(), 1u) << "the roof casts shadow but is not scored";
+  // Only elevations below atan(0.002 / 0.45) ≈ 0.25° pass under the roof: ~2e-5 of π.
+  EXPECT_LT(r.leaves[0].sky_w, 1e-3 * kPi * 0.01);
+  EXPECT_EQ(r.triangles[2].total_w(), 0.0);
+}
+
+TEST(ReferenceFlux, LeafInsideAClosedBoxGetsExactlyZero) {
+  SceneBuilder s;
+  s.add_square({0, 0, 0}, 0.1, "leaf");
+  const double h = 0.5;
+  const Vec3 v[8] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h}, {-h, -h, h}, {h, -h, h}, {h, h, h}, {-h, h, h}};
+  const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (const auto& f : faces) s.add_patch(v[f[0]], v[f[1]] - v[f[0]], v[f[3]] - v[f[0]], 1, "box");
+  std::vector<uint8_t> receiver(s.mesh.triangle_count(), 0);
+  receiver[0] = receiver[1] = 1;
+  const EmbreeScene scene(s.mesh);
+  for (ReferenceGround g : {ReferenceGround::kIsotropic, ReferenceGround::kSingleLight}) {
+    const ReferenceResult r = compute_reference_flux(s.mesh, receiver, clear_summer_sky(4), scene, reference_options(1024, g));
+    EXPECT_EQ(r.leaves[0].flux_w, 0.0);
+    EXPECT_EQ(r.leaves[0].se_w, 0.0);
+    EXPECT_EQ(r.leaves[0].relative_se(), 0.0);
+    EXPECT_GT(r.rays, 2u * 2u * 1024u) << "sky, sun and ground rays were all cast";
+  }
+}
+
+// ~50 tilted leaves scattered in a 1 m × 1 m × 0.7 m box, not touching each other,
+// each a k × k grid of quads. Returns the leaf normals.
+std::vector<Vec3> random_scene(SceneBuilder& s, int leaves, int k) {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> centres, normals;
+  while (static_cast<int>(centres.size()) < leaves) {
+    const Vec3 c{u(gen) - 0.5, u(gen) - 0.5, 0.1 + 0.7 * u(gen)};
+    bool clear = true;
+    for (const Vec3& o : centres) clear &= glm::length(o - c) > 0.17;  // bounding spheres apart
+    if (!clear) continue;
+    const double beta = deg_to_rad(80.0) * u(gen), azimuth = kTwoPi * u(gen);
+    const double w = 0.06 + 0.04 * u(gen), l = 0.08 + 0.04 * u(gen);
+    const Vec3 n = direction_from_zenith_azimuth(beta, azimuth);
+    const Vec3 e1 = glm::normalize(glm::cross(Vec3{0, 0, 1}, n) + Vec3{1e-9, 0, 0});
+    const Vec3 e2 = glm::cross(n, e1);
+    s.add_patch(c - 0.5 * w * e1 - 0.5 * l * e2, w * e1, l * e2, k, "leaf_" + std::to_string(centres.size()));
+    centres.push_back(c);
+    normals.push_back(n);
+  }
+  return normals;
+}
+
+TEST(ReferenceFlux, AgreesWithTheDiscretizedIntegratorOnARandomScene) {
+  SceneBuilder s;
+  const std::vector<Vec3> normals = random_scene(s, 50, 2);
+  const EmbreeScene scene(s.mesh);
+  const Sky sky = clear_summer_sky(4096);
+  ASSERT_EQ(sky.budget.sun_lights, 1);
+  FluxOptions fo;
+  fo.samples = 16;
+  const std::vector<LeafFlux> disc = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sky.lights, scene, fo), {});
+  const ReferenceResult ref =
+      compute_reference_flux(s.mesh, {}, sky, scene, reference_options(2048, ReferenceGround::kSingleLight));
+  ASSERT_EQ(disc.size(), ref.leaves.size());
+  double worst = 0.0;
+  for (std::size_t l = 0; l < disc.size(); ++l) {
+    const LeafReference& r = ref.leaves[l];
+    const double z = (disc[l].flux_w - r.flux_w) / r.se_w;
+    worst = std::max(worst, std::abs(z));
+    EXPECT_LT(std::abs(z), 4.0) << r.name << ": discretized " << disc[l].flux_w << " W, reference " << r.flux_w
+                                << " ± " << r.se_w << " W";
+    EXPECT_NEAR(disc[l].flux_ground_w, r.ground_w, 4 * r.ground_se_w + 1e-12) << r.name;
+  }
+  std::printf("worst |z| = %.2f over %zu leaves, reference rays %llu\n", worst, disc.size(),
+              static_cast<unsigned long long>(ref.rays));
+
+  // The isotropic ground against the single upward light: for a leaf nothing lies
+  // below, the difference is b·E_h·A·[(1 − cos β)/2 − max(0, −cos β)] on each face
+  // (β of the back face = π − β), i.e. b·E_h·A·(1 − |cos β|) over both.
+  const ReferenceResult iso =
+      compute_reference_flux(s.mesh, {}, sky, scene, reference_options(2048, ReferenceGround::kIsotropic));
+  const double ground_e = sky.options.albedo * sky.budget.global_horizontal;
+  int checked = 0;
+  for (std::size_t l = 0; l < disc.size(); ++l) {
+    double top = -1e9, lowest_other = 1e9;
+    for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t)
+      for (int c = 0; c < 3; ++c) {
+        const double z = s.mesh.corner(t, c).z;
+        if (s.mesh.triangle_leaf[t] == l) top = std::max(top, z);
+        else lowest_other = std::min(lowest_other, z);
+      }
+    if (lowest_other < top) continue;  // something could shade the ground: formula does not apply
+    ++checked;
+    const double cb = normals[l].z, a = iso.leaves[l].triangle_area_m2;
+    const double per_face = (1 - cb) / 2 - std::max(0.0, -cb) + (1 + cb) / 2 - std::max(0.0, cb);
+    EXPECT_NEAR(iso.leaves[l].ground_w - disc[l].flux_ground_w, ground_e * a * per_face, 4 * iso.leaves[l].ground_se_w);
+  }
+  EXPECT_GE(checked, 1);
+}
+
+std::vector<uint64_t> bits(const ReferenceResult& r) {
+  std::vector<uint64_t> out;
+  for (const TriangleReference& t : r.triangles)
+    for (double v : {t.front_w, t.back_w, t.front_se_w, t.back_se_w, t.sky_w, t.sun_w, t.ground_w}) {
+      uint64_t b;
+      std::memcpy(&b, &v, sizeof b);
+      out.push_back(b);
+    }
+  return out;
+}
+
+TEST(ReferenceFlux, DeterministicForASeedWhateverTheThreadCount) {
+  SceneBuilder s;
+  random_scene(s, 20, 2);
+  const EmbreeScene scene(s.mesh);
+  const Sky sky = clear_summer_sky(4);
+  const ReferenceOptions o = reference_options(64, ReferenceGround::kIsotropic);
+  std::vector<uint64_t> one, two;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = bits(compute_reference_flux(s.mesh, {}, sky, scene, o));
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = bits(compute_reference_flux(s.mesh, {}, sky, scene, o));
+  }
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(bits(compute_reference_flux(s.mesh, {}, sky, scene, o)), one);
+  ReferenceOptions other = o;
+  other.seed = 2;
+  EXPECT_NE(bits(compute_reference_flux(s.mesh, {}, sky, scene, other)), one);
+}
+
+TEST(ReferenceFlux, AdaptiveDoublingReachesTheTargetAndContinuesTheStreams) {
+  SceneBuilder s;
+  random_scene(s, 20, 1);
+  const EmbreeScene scene(s.mesh);
+  const Sky sky = clear_summer_sky(4);
+  ReferenceOptions o = reference_options(16, ReferenceGround::kIsotropic);
+  o.target_relative_se = 0.01;
+  const ReferenceResult r = compute_reference_flux(s.mesh, {}, sky, scene, o);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.rounds, 2);
+  EXPECT_LT(r.max_relative_se, 0.01);
+  for (const LeafReference& l : r.leaves) EXPECT_LT(l.relative_se(), 0.01) << l.name;
+  // A leaf doubled to 16·2^j samples holds exactly what one round of that many gives.
+  const int n = r.triangles[0].samples_per_side;
+  EXPECT_GT(n, 16);
+  const ReferenceResult fixed = compute_reference_flux(s.mesh, {}, sky, scene, reference_options(n, ReferenceGround::kIsotropic));
+  EXPECT_EQ(fixed.triangles[0].front_w, r.triangles[0].front_w);
+  EXPECT_EQ(fixed.triangles[0].back_se_w, r.triangles[0].back_se_w);
+}
+
+TEST(ReferenceFlux, FrontOnlyAndBadOptions) {
+  SceneBuilder s;
+  s.add_tilted({0, 0, 0}, 0.1, deg_to_rad(30.0), "tilted");
+  const BruteForceOccluder occ(s.mesh);
+  ReferenceOptions o = reference_options(128, ReferenceGround::kNone);
+  o.sides = Sides::kFront;
+  const ReferenceResult r = compute_reference_flux(s.mesh, {}, uniform_relative_sky(), occ, o);
+  EXPECT_EQ(r.leaves[0].back_w, 0.0);
+  EXPECT_GT(r.leaves[0].front_w, 0.0);
+  EXPECT_EQ(r.samples, 2u * 128u);
+  for (auto bad : {+[](ReferenceOptions& x) { x.samples_per_side = 1; }, +[](ReferenceOptions& x) { x.max_samples_per_side = 8; },
+                   +[](ReferenceOptions& x) { x.target_relative_se = -0.1; }, +[](ReferenceOptions& x) { x.adaptive_floor = 2; },
+                   +[](ReferenceOptions& x) { x.ray_offset_m = NAN; }}) {
+    ReferenceOptions b = reference_options(128, ReferenceGround::kNone);
+    bad(b);
+    EXPECT_THROW(compute_reference_flux(s.mesh, {}, uniform_relative_sky(), occ, b), InputError);
+  }
+  EXPECT_EQ(parse_reference_ground("single-light"), ReferenceGround::kSingleLight);
+  EXPECT_THROW(parse_reference_ground("flat"), InputError);
+}
+
+}  // namespace
+}  // namespace skyleaf
