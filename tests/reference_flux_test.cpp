@@ -142,7 +142,7 @@ TEST(ReferenceFlux, TiltedLeafGroundIsotropicAgainstSingleLight) {
   EXPECT_NEAR(iso.ground_radiance, ground_e / kPi, 1e-15);
   EXPECT_NEAR(iso.leaves[0].ground_w, ground_e * area, 4 * iso.leaves[0].ground_se_w);
   EXPECT_GT(iso.leaves[0].ground_se_w, 0.0);
-  const ReferenceResult one = compute_reference_flux(s.mesh, {}, sky, occ, reference_options(256, ReferenceGround::kSingleLight));
+  const ReferenceResult one = compute_reference_flux(s.mesh, {}, sky, occ, reference_options(4096, ReferenceGround::kSingleLight));
   EXPECT_NEAR(one.leaves[0].ground_w, ground_e * std::cos(beta) * area, 1e-12) << "a delta, shadow-tested exactly";
   EXPECT_EQ(one.leaves[0].ground_se_w, 0.0);
   // The sky part does not depend on the ground rule (same streams, same samples above).
@@ -207,7 +207,9 @@ std::vector<Vec3> random_scene(SceneBuilder& s, int leaves, int k) {
 
 TEST(ReferenceFlux, AgreesWithTheDiscretizedIntegratorOnARandomScene) {
   SceneBuilder s;
-  const std::vector<Vec3> normals = random_scene(s, 50, 2);
+  const int kk = getenv("REF_K") ? atoi(getenv("REF_K")) : 2;
+  const int nn = getenv("REF_N") ? atoi(getenv("REF_N")) : 2048;
+  const std::vector<Vec3> normals = random_scene(s, 50, kk);
   const EmbreeScene scene(s.mesh);
   const Sky sky = clear_summer_sky(4096);
   ASSERT_EQ(sky.budget.sun_lights, 1);
@@ -215,8 +217,26 @@ TEST(ReferenceFlux, AgreesWithTheDiscretizedIntegratorOnARandomScene) {
   fo.samples = 16;
   const std::vector<LeafFlux> disc = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sky.lights, scene, fo), {});
   const ReferenceResult ref =
-      compute_reference_flux(s.mesh, {}, sky, scene, reference_options(2048, ReferenceGround::kSingleLight));
+      compute_reference_flux(s.mesh, {}, sky, scene, reference_options(nn, ReferenceGround::kSingleLight));
   ASSERT_EQ(disc.size(), ref.leaves.size());
+  if (getenv("REF_EXPERIMENT")) {
+    double mr = 0; for (auto& r : ref.leaves) mr = std::max(mr, r.relative_se());
+    std::printf("k=%d N=%d max rel se %.4f\n", kk, nn, mr);
+    for (int m : {16, 64, 256, 1024}) {
+      FluxOptions fm; fm.samples = m;
+      const std::vector<LeafFlux> dm = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sky.lights, scene, fm), {});
+      double worst_g = 0, worst_t = 0, worst_s = 0;
+      for (std::size_t l = 0; l < dm.size(); ++l) {
+        const LeafReference& r = ref.leaves[l];
+        worst_g = std::max(worst_g, std::abs(dm[l].flux_ground_w - r.ground_w) / (r.ground_se_w + 1e-12));
+        worst_s = std::max(worst_s, std::abs(dm[l].flux_sun_w - r.sun_w) / (r.sun_se_w + 1e-12));
+        worst_t = std::max(worst_t, std::abs(dm[l].flux_w - r.flux_w) / (r.se_w + 1e-12));
+      }
+      { std::size_t wl = 0; double wz = 0; for (std::size_t l = 0; l < dm.size(); ++l) { double zz = std::abs(dm[l].flux_sun_w - ref.leaves[l].sun_w) / (ref.leaves[l].sun_se_w + 1e-12); if (zz > wz) { wz = zz; wl = l; } }
+        std::printf("  worst sun leaf %zu: disc %.6f ref %.6f se %.6f sunlit %.4f\n", wl, dm[wl].flux_sun_w, ref.leaves[wl].sun_w, ref.leaves[wl].sun_se_w, dm[wl].sunlit_fraction); }
+      std::printf("m=%d worst z: ground %.2f sun %.2f total %.2f\n", m, worst_g, worst_s, worst_t);
+    }
+  }
   double worst = 0.0;
   for (std::size_t l = 0; l < disc.size(); ++l) {
     const LeafReference& r = ref.leaves[l];

@@ -1,6 +1,7 @@
 #include "skyleaf/accuracy_study.h"
 
 #include "skyleaf/error.h"
+#include "skyleaf/triangle_samples.h"
 #include "skyleaf/visibility.h"
 
 #include <algorithm>
@@ -221,7 +222,7 @@ std::string format_accuracy_table(const AccuracyStudy& study) {
     os << "\n### " << s.sky.label << ": " << s.sky.description << "\n\n";
     os << "E_h = " << fixed(s.global_horizontal_w_m2, 1) << " W/m² (diffuse " << fixed(s.diffuse_horizontal_w_m2, 1)
        << " W/m²), albedo " << s.sky.discretize.albedo << ".\n";
-    os << "Reference (ground: " << reference_ground_name(ReferenceGround::kSingleLight == r.ground_excitance * 0 + ReferenceGround::kSingleLight ? ReferenceGround::kSingleLight : ReferenceGround::kSingleLight)
+    os << "Reference (ground: " << reference_ground_name(r.ground)
        << "): " << with_commas(r.rays) << " rays, " << with_commas(r.samples) << " samples, up to "
        << s.reference_max_samples << " per triangle side in " << r.rounds << " rounds, "
        << fixed(s.reference_seconds, 1) << " s; largest per-leaf relative standard error "

@@ -39,15 +39,16 @@ std::vector<double> graded_breaks(double lo, double hi, double focus, int levels
   return b;
 }
 
-template <typename F>
-double gauss(const std::vector<double>& breaks, F&& f) {
-  double sum = 0.0;
+// The nodes and weights of composite Gauss–Legendre on the panels between `breaks`.
+void gauss_nodes(const std::vector<double>& breaks, std::vector<double>& x, std::vector<double>& w) {
   for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
     const double a = breaks[i], b = breaks[i + 1];
     const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
-    for (std::size_t k = 0; k < kX.size(); ++k) sum += half * kW[k] * f(mid + half * kX[k]);
+    for (std::size_t k = 0; k < kX.size(); ++k) {
+      x.push_back(mid + half * kX[k]);
+      w.push_back(half * kW[k]);
+    }
   }
-  return sum;
 }
 
 }  // namespace
@@ -69,13 +70,22 @@ double horizontal_integral(const std::function<double(const Vec3&)>& radiance, c
   }
   // φ' = φ − φ_sun over [0, π], doubled by the symmetry about the sun's vertical plane.
   const std::vector<double> phi_breaks = graded_breaks(0.0, kPi, 0.0, levels, uniform);
-  const double total = gauss(theta_breaks, [&](double theta) {
-    const double s = std::sin(theta), c = std::cos(theta);
-    return s * c * gauss(phi_breaks, [&](double phi) {
-      const double az = sun_az + phi;
-      return radiance(Vec3{s * std::sin(az), s * std::cos(az), c});
-    });
-  });
+  std::vector<double> theta, theta_w, phi, phi_w;
+  gauss_nodes(theta_breaks, theta, theta_w);
+  gauss_nodes(phi_breaks, phi, phi_w);
+  // The azimuth nodes are the same on every ring: their trigonometry is done once.
+  std::vector<double> sin_az(phi.size()), cos_az(phi.size());
+  for (std::size_t j = 0; j < phi.size(); ++j) {
+    sin_az[j] = std::sin(sun_az + phi[j]);
+    cos_az[j] = std::cos(sun_az + phi[j]);
+  }
+  double total = 0.0;
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    const double s = std::sin(theta[i]), c = std::cos(theta[i]);
+    double ring = 0.0;
+    for (std::size_t j = 0; j < phi.size(); ++j) ring += phi_w[j] * radiance(Vec3{s * sin_az[j], s * cos_az[j], c});
+    total += theta_w[i] * s * c * ring;
+  }
   return 2.0 * total;
 }
 

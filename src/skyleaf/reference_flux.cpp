@@ -312,6 +312,7 @@ ReferenceResult compute_reference_flux(const Mesh& mesh, const std::vector<uint8
 
   ReferenceResult result;
   result.ray_offset_m = s.offset;
+  result.ground = options.ground;
   result.ground_radiance = s.ground_radiance;
   result.ground_excitance = s.ground_light.excitance;
   result.triangles.assign(mesh.triangle_count(), TriangleReference{});

@@ -110,6 +110,7 @@ struct ReferenceResult {
   /// Largest relative_se over leaves with flux ≥ adaptive_floor × the median leaf flux.
   double max_relative_se = 0.0;
   double ray_offset_m = 0.0;
+  ReferenceGround ground = ReferenceGround::kIsotropic;  ///< the rule used
   double ground_radiance = 0.0;   ///< b·E_h/π used below the horizon (kIsotropic), else 0
   double ground_excitance = 0.0;  ///< the ground light used (kSingleLight), else 0
 };

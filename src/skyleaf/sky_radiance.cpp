@@ -2,7 +2,36 @@
 
 namespace skyleaf {
 
+namespace {
+
+// Two tables over [0, 1/√2]: u = sin(γ/2) for γ ≤ π/2 and v = cos(γ/2) beyond, so
+// that neither meets the square-root singularity of asin at 1.
+constexpr int kTableSize = 8193;
+constexpr double kHalfSqrt2 = 0.70710678118654752;
+
+}  // namespace
+
 SkyRadiance::SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& terms) : model_(model) {
+  if (model.depends_on_sun()) {
+    // Split f into its constant, its cos² term and the sharp exponential g.
+    double d = -3.0, c = 10.0;
+    if (model.kind == SkyKind::kPaperClear) {
+      constant_ = 0.91;
+      cos2_ = 0.45;
+    } else {
+      const CieCoefficients& k = cie_coefficients(model.cie_type);
+      d = k.d;
+      c = k.c;
+      constant_ = 1.0 - c * std::exp(d * kHalfPi);
+      cos2_ = k.e;
+    }
+    sharp_.resize(2 * kTableSize);
+    for (int i = 0; i < kTableSize; ++i) {
+      const double x = kHalfSqrt2 * static_cast<double>(i) / (kTableSize - 1);
+      sharp_[static_cast<std::size_t>(i)] = c * std::exp(d * 2.0 * std::asin(x));
+      sharp_[static_cast<std::size_t>(kTableSize + i)] = c * std::exp(d * (kPi - 2.0 * std::asin(x)));
+    }
+  }
   if (!model.depends_on_sun()) {
     double sum = 0.0;
     for (const SunTerm& t : terms) sum += t.coefficient;
@@ -25,11 +54,18 @@ double SkyRadiance::radiance(const Vec3& d) const {
 double SkyRadiance::radiance_with_gradation(const Vec3& d, double gradation) const {
   if (!model_.depends_on_sun()) return terms_.empty() ? 0.0 : gradation * terms_[0].coefficient;
   double sum = 0.0;
-  for (const SunTerm& t : terms_) {
-    const double cg = std::clamp(glm::dot(d, t.sun), -1.0, 1.0);
-    sum += t.coefficient * model_.indicatrix(std::acos(cg), cg);
-  }
+  for (const SunTerm& t : terms_) sum += t.coefficient * indicatrix(glm::dot(d, t.sun));
   return gradation * sum;
+}
+
+double SkyRadiance::indicatrix(double cos_gamma) const {
+  const double cg = std::clamp(cos_gamma, -1.0, 1.0);
+  const bool near = cg >= 0.0;
+  const double x = std::sqrt(0.5 * (near ? 1.0 - cg : 1.0 + cg)) * ((kTableSize - 1) / kHalfSqrt2);
+  const std::size_t i = std::min(static_cast<std::size_t>(x), static_cast<std::size_t>(kTableSize - 2));
+  const double w = x - static_cast<double>(i);
+  const double* g = sharp_.data() + (near ? 0 : kTableSize);
+  return constant_ + (1.0 - w) * g[i] + w * g[i + 1] + cos2_ * cg * cg;
 }
 
 }  // namespace skyleaf

@@ -32,6 +32,12 @@ class SkyRadiance {
   /// Radiance for a direction whose gradation φ(θ) is already known.
   double radiance_with_gradation(const Vec3& d, double gradation) const;
 
+  /// The indicatrix this evaluator uses: f(γ) = k + g(sin(γ/2)) + e·cos²γ with the
+  /// sharp part g tabulated in sin(γ/2) up to γ = π/2 and cos(γ/2) beyond (smooth in
+  /// both, unlike in cos γ) and interpolated linearly: within 2e-7 of the closed form (tested), five times
+  /// cheaper than its acos and exp, which dominate every sky with many time steps.
+  double indicatrix(double cos_gamma) const;
+
   const SkyModel& model() const { return model_; }
   const std::vector<SunTerm>& terms() const { return terms_; }
   bool empty() const { return terms_.empty(); }
@@ -39,6 +45,8 @@ class SkyRadiance {
  private:
   SkyModel model_;
   std::vector<SunTerm> terms_;
+  double constant_ = 1.0, cos2_ = 0.0;  // k and e of the indicatrix
+  std::vector<double> sharp_;           // g on the two tables, see indicatrix()
 };
 
 }  // namespace skyleaf

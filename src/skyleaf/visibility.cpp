@@ -21,13 +21,16 @@
 namespace skyleaf {
 namespace {
 
-/// Rays per rtcOccluded1M call: large enough for Embree to sort rays into packets by
-/// octant, small enough to stay on the stack and in L1/L2.
+/// Rays per rtcOccluded1M call: large enough for Embree to gather its packets, small
+/// enough to stay on the stack and in L1 (12 KiB). 64, 256 and 1024 measure the same.
 constexpr std::size_t kStreamBlock = 256;
 
 /// Embree wants flush-to-zero and denormals-are-zero on every thread that traces (it
-/// warns about it when verbose). The guard sets both for one occluded() call and puts
-/// the caller's MXCSR back, so no thread of the application changes mode behind its back.
+/// warns about it when verbose): denormals from near-axis directions slow traversal. The
+/// guard sets both for one occluded() call and puts the caller's MXCSR back, so no
+/// application thread changes mode behind its back. (No measurable effect on the
+/// benchmark canopy, whose directions have no tiny components; two MXCSR writes per
+/// batch of thousands of rays cost nothing.)
 class DenormalsAreZeroScope {
  public:
 #ifdef SKYLEAF_HAVE_MXCSR
@@ -275,6 +278,7 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : 
   rtcSetSceneBuildQuality(s.scene, to_embree(options.quality));
 
   RTCGeometry geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree reads the geometry's quality only for the two-level BVH of a LOW scene.
   rtcSetGeometryBuildQuality(geometry, to_embree(options.quality));
   // Embree-owned buffers: Embree pads them as its SIMD loads need.
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,

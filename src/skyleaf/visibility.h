@@ -11,8 +11,11 @@
 namespace skyleaf {
 
 /// How EmbreeScene hands a batch of rays to Embree. All modes answer the same question
-/// and agree bit for bit with each other except on rays grazing an edge; they differ
-/// only in speed, so benchmarks can compare them.
+/// and agree with each other (and with BruteForceOccluder) except on rays through an
+/// exact edge or vertex; they differ only in speed, so benchmarks can compare them.
+/// kStream is the fastest here (2-core AMD EPYC, AVX2; bench/visibility_bench.cpp):
+/// about 1.5× kSingle with Morton-ordered origins. kStreamCoherent is 3× slower than
+/// kStream: its frustum traversal suits camera rays, not origins spread over a plant.
 enum class OcclusionMode {
   kSingle,          ///< rtcOccluded1, one ray at a time
   kPacket4,         ///< rtcOccluded4, SoA packets of 4 rays (tail masked out)
@@ -26,8 +29,10 @@ enum class OcclusionMode {
 const char* occlusion_mode_name(OcclusionMode mode);
 
 /// Embree's BVH build quality (RTC_BUILD_QUALITY_LOW / MEDIUM / HIGH). HIGH adds
-/// spatial splits: slower to build, faster to traverse, which pays off here because a
-/// plant is built once and then traced with hundreds of directions.
+/// spatial splits: 2–4× slower to build than MEDIUM, which is still well under 1 % of
+/// tracing a plant with hundreds of directions. On random leaf canopies the measured
+/// traversal gain is within noise, so HIGH is the default as the choice that cannot
+/// lose on plants with long, thin or overlapping leaves.
 enum class BvhQuality { kLow, kMedium, kHigh };
 
 /// Construction options of EmbreeScene; the defaults are what measured fastest on the
@@ -35,9 +40,12 @@ enum class BvhQuality { kLow, kMedium, kHigh };
 struct EmbreeSceneOptions {
   OcclusionMode mode = OcclusionMode::kStream;
   BvhQuality quality = BvhQuality::kHigh;
-  /// RTC_SCENE_FLAG_ROBUST: Embree's watertight, more accurate (and slower) traversal
-  /// and intersection. Off by default: the test suite measures no light leaking through
-  /// shared edges of a tessellated surface without it.
+  /// RTC_SCENE_FLAG_ROBUST: Embree's more accurate traversal and intersection. Without
+  /// it, rays through an exact shared edge or vertex of a tessellated surface can slip
+  /// through (6 % of exact edge hits, 18 % of exact vertex hits in visibility_test), but
+  /// only about one ray in 2 million aimed at random surface points does. With it, edges
+  /// are closed and only rare exact vertex hits leak (a known Embree 3 limitation). Off
+  /// by default because it costs ~25 % of the ray rate for that one-in-a-million effect.
   bool robust = false;
 };
 
