@@ -11,5 +11,6 @@ void add_sun_command(CLI::App& app, Command& command);
 void add_sky_command(CLI::App& app, Command& command);
 void add_score_command(CLI::App& app, Command& command);
 void add_generate_command(CLI::App& app, Command& command);
+void add_compare_command(CLI::App& app, Command& command);
 
 }  // namespace skyleaf::cli

@@ -224,7 +224,8 @@ TEST(ReferenceFlux, AgreesWithTheDiscretizedIntegratorOnARandomScene) {
     std::printf("k=%d N=%d max rel se %.4f\n", kk, nn, mr);
     for (int m : {16, 64, 256, 1024}) {
       FluxOptions fm; fm.samples = m;
-      const std::vector<LeafFlux> dm = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sky.lights, scene, fm), {});
+      std::vector<Light> sl; for (const Light& L : sky.lights) if (L.kind != LightKind::kSky) sl.push_back(L);
+      const std::vector<LeafFlux> dm = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sl, scene, fm), {});
       double worst_g = 0, worst_t = 0, worst_s = 0;
       for (std::size_t l = 0; l < dm.size(); ++l) {
         const LeafReference& r = ref.leaves[l];

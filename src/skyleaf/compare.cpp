@@ -230,7 +230,8 @@ PlantComparison compare_mesh(Mesh mesh, std::vector<uint8_t> receiver, const std
     bc.spec = options.baselines[b];
     bc.lights = baseline_skies[b];
     bc.horizontal = horizontal_irradiance(bc.lights, LightKind::kSky);
-    bc.leaves = leaf_fluxes(c.mesh, baseline_flux[b], c.receiver);
+    bc.flux = std::move(baseline_flux[b]);
+    bc.leaves = leaf_fluxes(c.mesh, bc.flux, c.receiver);
     SKYLEAF_CHECK(bc.leaves.size() == c.reference.size());
     const std::vector<double> base_flux = leaf_column(bc.leaves, &LeafFlux::flux_w);
     for (std::size_t i = 0; i < ref_flux.size(); ++i) bc.relative.push_back(relative_difference(ref_flux[i], base_flux[i]));

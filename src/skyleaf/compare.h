@@ -98,6 +98,7 @@ struct BaselineComparison {
   BaselineSpec spec;
   std::vector<Light> lights;      ///< the baseline's whole sky as traced (baseline_sky)
   double horizontal = 0.0;        ///< horizontal irradiance its own lights carry
+  FluxResult flux;                ///< per triangle, the baseline's whole sky
   std::vector<LeafFlux> leaves;   ///< same rows, same order as PlantComparison::reference
   std::vector<double> relative;   ///< per leaf, relative_difference (NaN: undefined)
   std::vector<double> ranks;      ///< per leaf, average rank of irradiance, 1 = best lit

@@ -1,6 +1,7 @@
 #include "skyleaf/plant_render.h"
 
 #include "skyleaf/colormap.h"
+#include "skyleaf/colour_scale.h"
 #include "skyleaf/error.h"
 #include "skyleaf/math.h"
 #include "skyleaf/plot.h"
@@ -40,65 +41,6 @@ std::string describe(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
-}
-
-// The colour scale: value → position 0..1 along the bar (as in scalar_map.cpp).
-struct Scale {
-  bool log = false;
-  double lo = 0.0, hi = 1.0;
-  double fraction(double v) const {
-    if (log && !(v > 0.0)) return 0.0;  // zero and negatives: the lowest colour
-    const double f = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
-                         : (v - lo) / (hi - lo);
-    return std::clamp(f, 0.0, 1.0);
-  }
-};
-
-void check_limit(const char* name, double v, bool log) {
-  if (std::isnan(v)) return;  // from the data
-  if (!(std::fabs(v) <= 1e300))
-    throw InputError(std::string("plant render ") + name + " is " + describe(v));
-  if (log && v <= 0.0)
-    throw InputError(std::string("log-scale plant render needs ") + name + " > 0, got " +
-                     describe(v));
-}
-
-// The given limits, else the data's; an empty range is widened around its value.
-Scale choose_scale(const PlantRenderStyle& style, double data_lo, double data_hi, bool have_data) {
-  check_limit("min_value", style.min_value, style.log_scale);
-  check_limit("max_value", style.max_value, style.log_scale);
-  const bool fixed_lo = !std::isnan(style.min_value);
-  const bool fixed_hi = !std::isnan(style.max_value);
-  if (fixed_lo && fixed_hi &&
-      !(style.max_value - style.min_value >
-        1e-9 * std::max(std::fabs(style.min_value), std::fabs(style.max_value))))
-    throw InputError("plant render min_value " + describe(style.min_value) +
-                     " is not clearly below max_value " + describe(style.max_value));
-  Scale s;
-  s.log = style.log_scale;
-  if (s.log) { s.lo = 1.0; s.hi = 10.0; }  // default: one decade
-  if (have_data) {
-    s.lo = data_lo;
-    s.hi = data_hi;
-  } else if (fixed_lo != fixed_hi) {
-    s.lo = s.hi = fixed_lo ? style.min_value : style.max_value;
-  }
-  if (fixed_lo) s.lo = style.min_value;
-  if (fixed_hi) s.hi = style.max_value;
-  if (s.lo < s.hi) return s;
-  const double v = fixed_lo ? s.lo : s.hi;
-  if (s.log) {
-    if (fixed_lo) s.hi = s.lo * 10.0;
-    else if (fixed_hi) s.lo = s.hi / 10.0;
-    else { s.lo = v / std::sqrt(10.0); s.hi = v * std::sqrt(10.0); }
-  } else {
-    const double d = v == 0.0 ? 1.0 : std::fabs(v) * 0.1;
-    if (fixed_lo) s.hi = s.lo + d;
-    else if (fixed_hi) s.lo = s.hi - d;
-    else if (v == 0.0) { s.lo = 0.0; s.hi = 1.0; }
-    else { s.lo = v - d; s.hi = v + d; }
-  }
-  return s;
 }
 
 void check_view(const PlantView& v) {
@@ -366,7 +308,7 @@ RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_valu
     data_hi = std::max(data_hi, v);
   }
   const bool have_data = data_lo <= data_hi;
-  const Scale scale = choose_scale(style, data_lo, data_hi, have_data);
+  const ColourScale scale = choose_colour_scale("plant render", style.log_scale, style.min_value, style.max_value, data_lo, data_hi, have_data);
   const bool any_missing = finite < tri_count;
   const std::vector<AxisTick> ticks =
       scale.log ? log_ticks(scale.lo, scale.hi, 6) : linear_ticks(scale.lo, scale.hi, 6);

@@ -1,6 +1,7 @@
 #include "skyleaf/scalar_map.h"
 
 #include "skyleaf/colormap.h"
+#include "skyleaf/colour_scale.h"
 #include "skyleaf/error.h"
 #include "skyleaf/plot.h"
 
@@ -21,85 +22,6 @@ constexpr int kBarWidth = 24;
 constexpr int kMinBarHeight = 200;
 constexpr int kTickLength = 6;
 constexpr int kTargetSide = 512;  // magnify small fields to about this many pixels
-
-// The colour scale: value → position 0..1 along the bar.
-struct Scale {
-  bool log = false;
-  double lo = 0.0;  // in value units, lo < hi (both > 0 on a log scale)
-  double hi = 1.0;
-
-  double fraction(double v) const {
-    double f;
-    if (log) {
-      if (!(v > 0.0)) return 0.0;  // zero and negatives: the lowest colour
-      f = (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo));
-    } else {
-      f = (v - lo) / (hi - lo);
-    }
-    return std::clamp(f, 0.0, 1.0);
-  }
-};
-
-std::string describe(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-void check_limit(const char* name, double v, bool log) {
-  if (std::isnan(v)) return;  // from the data
-  // Beyond ±1e300 the span of the scale could overflow.
-  if (!(std::fabs(v) <= 1e300))
-    throw InputError(std::string("scalar map ") + name + " is " + describe(v));
-  if (log && v <= 0.0)
-    throw InputError(std::string("log-scale scalar map needs ") + name + " > 0, got " +
-                     describe(v));
-}
-
-// Picks the colour range: the given limits, else the data's; then widens an
-// empty or inverted range so that the scale never divides by zero.
-Scale choose_scale(const ScalarMapStyle& style, double data_lo, double data_hi, bool have_data) {
-  check_limit("min_value", style.min_value, style.log_scale);
-  check_limit("max_value", style.max_value, style.log_scale);
-  const bool fixed_lo = !std::isnan(style.min_value);
-  const bool fixed_hi = !std::isnan(style.max_value);
-  // Limits closer than a billionth apart would give ticks that cannot be labelled.
-  if (fixed_lo && fixed_hi &&
-      !(style.max_value - style.min_value >
-        1e-9 * std::max(std::fabs(style.min_value), std::fabs(style.max_value))))
-    throw InputError("scalar map min_value " + describe(style.min_value) +
-                     " is not clearly below max_value " + describe(style.max_value));
-  Scale s;
-  s.log = style.log_scale;
-  if (s.log) {
-    s.lo = 1.0;
-    s.hi = 10.0;
-  }
-  if (have_data) {
-    s.lo = data_lo;
-    s.hi = data_hi;
-  } else if (fixed_lo != fixed_hi) {
-    s.lo = s.hi = fixed_lo ? style.min_value : style.max_value;
-  }
-  if (fixed_lo) s.lo = style.min_value;
-  if (fixed_hi) s.hi = style.max_value;
-  if (s.lo < s.hi) return s;
-
-  // Empty or inverted: keep a given limit exactly and move the other.
-  const double v = fixed_lo ? s.lo : s.hi;
-  if (s.log) {
-    if (fixed_lo) s.hi = s.lo * 10.0;
-    else if (fixed_hi) s.lo = s.hi / 10.0;
-    else { s.lo = v / std::sqrt(10.0); s.hi = v * std::sqrt(10.0); }
-  } else {
-    const double d = v == 0.0 ? 1.0 : std::fabs(v) * 0.1;
-    if (fixed_lo) s.hi = s.lo + d;
-    else if (fixed_hi) s.lo = s.hi - d;
-    else if (v == 0.0) { s.lo = 0.0; s.hi = 1.0; }  // an all-zero field shows the lowest colour
-    else { s.lo = v - d; s.hi = v + d; }
-  }
-  return s;
-}
 
 }  // namespace
 
@@ -134,7 +56,7 @@ RgbImage render_scalar_map(const FloatImage& values, const std::vector<std::uint
     data_hi = std::max(data_hi, v);
   }
   const bool have_data = data_lo <= data_hi;
-  const Scale scale = choose_scale(style, data_lo, data_hi, have_data);
+  const ColourScale scale = choose_colour_scale("scalar map", style.log_scale, style.min_value, style.max_value, data_lo, data_hi, have_data);
   std::string note;
   if (valued == 0) note = "no values";
   else if (!have_data) note = "no values > 0";

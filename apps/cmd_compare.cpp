@@ -1,0 +1,161 @@
+// `skyleaf compare`: a plant scored under a real sky and under the simplified skies
+// plant models use (uniform:N, turtle:16/46), leaf by leaf.
+#include "commands.h"
+#include "sky_options.h"
+
+#include <skyleaf/compare_output.h>
+#include <skyleaf/error.h>
+#include <skyleaf/triangle_samples.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+namespace skyleaf::cli {
+namespace {
+
+struct CompareArgs {
+  std::vector<std::string> plants;
+  std::string sky_dir;
+  SkyFlags sky;
+  std::vector<std::string> baselines;
+  bool keep_sun = false;
+  bool global = false;
+  std::string output = "skyleaf-out";
+  int samples = 1;
+  std::string sides = "two";
+  std::string up = "z";
+  std::string unit = "m";
+  double north_deg = 0.0;
+  std::string receivers;
+  bool quiet = false;
+};
+
+// The two layouts the issue names, when none is given.
+const char* const kDefaultBaselines[] = {"uniform:9", "uniform:32"};
+
+// Progress on stderr at most every two seconds, for runs long enough to need it.
+class Progress {
+ public:
+  Progress(std::ostream& err, bool quiet, std::string what) : err_(err), quiet_(quiet), what_(std::move(what)) {}
+  void operator()(std::size_t done, std::size_t total) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::seconds(2)) return;
+    last_ = now;
+    err_ << "  " << what_ << ": lights " << done << "/" << total << ", "
+         << static_cast<int>(std::chrono::duration<double>(now - start_).count()) << " s\n";
+  }
+
+ private:
+  std::ostream& err_;
+  bool quiet_;
+  std::string what_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+std::string percent(double v, bool sign = false) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, sign ? "%+.1f %%" : "%.1f %%", 100.0 * v);
+  return buf;
+}
+
+void run_compare(const CompareArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
+  // Everything the user typed is checked before the sky is computed or a file written.
+  CompareOptions options;
+  for (const std::string& b : a.baselines) options.baselines.push_back(parse_baseline(b));
+  if (a.baselines.empty())
+    for (const char* b : kDefaultBaselines) options.baselines.push_back(parse_baseline(b));
+  options.basis = a.keep_sun ? CompareBasis::kKeepSun : a.global ? CompareBasis::kGlobal : CompareBasis::kDiffuseOnly;
+  validate(options);
+  if (a.up != "z" && a.up != "y") throw InputError("--up '" + a.up + "' must be z or y");
+  options.score.load.up = a.up == "z" ? MeshLoadOptions::Up::kZ : MeshLoadOptions::Up::kY;
+  options.score.load.unit_to_m = parse_unit(a.unit);
+  if (!std::isfinite(a.north_deg)) throw InputError("--north-deg must be a number");
+  options.score.load.north_deg = a.north_deg;
+  options.score.flux.samples = a.samples;
+  if (!is_valid_sample_count(a.samples))
+    throw InputError("--samples " + std::to_string(a.samples) + " is not a square number in [1, 1024]");
+  if (a.sides != "two" && a.sides != "front") throw InputError("--sides '" + a.sides + "' must be two or front");
+  options.score.flux.sides = a.sides == "two" ? Sides::kTwo : Sides::kFront;
+  options.score.receivers = a.receivers;
+  for (const std::string& p : a.plants)
+    if (!std::filesystem::is_regular_file(p)) throw InputError("plant file '" + p + "' does not exist");
+
+  // The sky: a directory, or the sky flags (any of them given means inline).
+  SkySource sky;
+  if (!a.sky_dir.empty()) {
+    for (const CLI::Option* o : app.get_options())
+      if (o->get_group().find("Time") == 0 || o->get_group() == "Sky" || o->get_group() == "Lights" ||
+          o->get_group() == "Place")
+        if (o->count() > 0)
+          throw InputError("--sky reads the lights from a directory; it cannot be combined with " + o->get_name());
+    sky = read_sky_directory(a.sky_dir);
+  } else {
+    SkyConditions conditions;
+    DiscretizeOptions discretize;
+    resolve_sky_flags(a.sky, conditions, discretize);
+    sky = sky_source(make_sky(conditions, discretize));
+  }
+
+  for (const std::string& plant : a.plants) {
+    Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());
+    const PlantComparison c =
+        compare_plant(plant, sky, options, [&](std::size_t d, std::size_t t) { progress(d, t); });
+    const std::string stem = std::filesystem::path(plant).stem().string();
+    const std::vector<std::string> files = write_compare_outputs(c, sky, options, a.output, stem);
+    if (a.quiet) continue;
+    out << "skyleaf compare: " << plant << ": " << c.reference.size() << " receiving leaves, basis "
+        << compare_basis_name(c.basis) << " (" << compare_basis_description(c.basis) << ")\n";
+    for (const BaselineComparison& b : c.baselines) {
+      const LeafComparisonStats& s = b.stats;
+      out << "  " << b.spec.label() << ": total " << percent(s.total_relative_difference, true) << ", per leaf |rel| median "
+          << percent(s.median_abs_relative) << ", 95th " << percent(s.p95_abs_relative) << ", max "
+          << percent(s.max_abs_relative) << "; Spearman " << s.spearman << ", top-" << s.top_k << " overlap "
+          << percent(s.top_overlap) << "\n";
+    }
+    for (const std::string& f : files) out << "  wrote " << f << "\n";
+  }
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, Command& command) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "compare", "score plants under a real sky and under uniform/turtle baseline skies, leaf by leaf");
+  sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)")->required();
+  sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
+  add_sky_flags(*sub, args->sky);
+  const std::string comparison = "Comparison";
+  sub->add_option("--baseline,-b", args->baselines,
+                  "baseline sky, repeatable: uniform:N (N equal lights, skyleaf's reconstruction), turtle:16, "
+                  "turtle:46 (CARIBU; add :uoc for uniform-overcast weights) (default: uniform:9 and uniform:32)")
+      ->group(comparison);
+  auto* keep = sub->add_flag("--keep-sun", args->keep_sun,
+                             "both skies carry the reference's sun and ground lights: only the diffuse part differs")
+                   ->group(comparison);
+  sub->add_flag("--global", args->global,
+                "the baseline replaces the sun too, carrying the global horizontal irradiance (default: diffuse "
+                "light only on both sides)")
+      ->group(comparison)
+      ->excludes(keep);
+  sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
+  const std::string scoring = "Scoring";
+  sub->add_option("--samples,-m", args->samples, "sample points per triangle: 1 (centroid), 4, 9, 16, …")->group(scoring);
+  sub->add_option("--sides", args->sides, "two (default: both faces receive) or front")->group(scoring);
+  sub->add_option("--receivers", args->receivers, "regular expression a leaf name must match to receive (default all)")
+      ->group(scoring);
+  const std::string mesh = "Mesh";
+  sub->add_option("--up", args->up, "the file's up axis: z (default) or y")->group(mesh);
+  sub->add_option("--unit", args->unit, "the file's length unit: m (default), cm or mm")->group(mesh);
+  sub->add_option("--north-deg", args->north_deg, "rotate the scene's north clockwise by this, degrees")->group(mesh);
+  sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
+  sub->callback([args, sub, &command] {
+    command.action = [args, sub](std::ostream& out, std::ostream& err) { run_compare(*args, *sub, out, err); };
+  });
+}
+
+}  // namespace skyleaf::cli
