@@ -1,6 +1,7 @@
 // `skyleaf compare`: a plant scored under a real sky and under the simplified skies
 // plant models use (uniform:N, turtle:16/46), leaf by leaf.
 #include "commands.h"
+#include "progress.h"
 #include "sky_options.h"
 
 #include <skyleaf/compare_output.h>
@@ -35,25 +36,6 @@ struct CompareArgs {
 // The two layouts the issue names, when none is given.
 const char* const kDefaultBaselines[] = {"uniform:9", "uniform:32"};
 
-// Progress on stderr at most every two seconds, for runs long enough to need it.
-class Progress {
- public:
-  Progress(std::ostream& err, bool quiet, std::string what) : err_(err), quiet_(quiet), what_(std::move(what)) {}
-  void operator()(std::size_t done, std::size_t total) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::seconds(2)) return;
-    last_ = now;
-    err_ << "  " << what_ << ": lights " << done << "/" << total << ", "
-         << static_cast<int>(std::chrono::duration<double>(now - start_).count()) << " s\n";
-  }
-
- private:
-  std::ostream& err_;
-  bool quiet_;
-  std::string what_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
-};
 
 std::string percent(double v, bool sign = false) {
   if (!std::isfinite(v)) return "n/a";
@@ -84,21 +66,7 @@ void run_compare(const CompareArgs& a, const CLI::App& app, std::ostream& out, s
   for (const std::string& p : a.plants)
     if (!std::filesystem::is_regular_file(p)) throw InputError("plant file '" + p + "' does not exist");
 
-  // The sky: a directory, or the sky flags (any of them given means inline).
-  SkySource sky;
-  if (!a.sky_dir.empty()) {
-    for (const CLI::Option* o : app.get_options())
-      if (o->get_group().find("Time") == 0 || o->get_group() == "Sky" || o->get_group() == "Lights" ||
-          o->get_group() == "Place")
-        if (o->count() > 0)
-          throw InputError("--sky reads the lights from a directory; it cannot be combined with " + o->get_name());
-    sky = read_sky_directory(a.sky_dir);
-  } else {
-    SkyConditions conditions;
-    DiscretizeOptions discretize;
-    resolve_sky_flags(a.sky, conditions, discretize);
-    sky = sky_source(make_sky(conditions, discretize));
-  }
+  const SkySource sky = sky_from_flags(a.sky_dir, a.sky, app);
 
   for (const std::string& plant : a.plants) {
     Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());

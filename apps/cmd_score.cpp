@@ -1,5 +1,6 @@
 // `skyleaf score`: plants and a sky in; per-triangle and per-leaf light out.
 #include "commands.h"
+#include "progress.h"
 #include "sky_options.h"
 
 #include <skyleaf/error.h>
@@ -28,28 +29,6 @@ struct ScoreArgs {
   bool quiet = false;
 };
 
-// Progress on stderr at most every two seconds, for runs long enough to need it.
-class Progress {
- public:
-  Progress(std::ostream& err, bool quiet, std::string what) : err_(err), quiet_(quiet), what_(std::move(what)) {}
-  void operator()(std::size_t done, std::size_t total) {
-    if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done < total && now - last_ < std::chrono::seconds(2)) return;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if (elapsed < 2.0 && done < total) return;
-    last_ = now;
-    err_ << "  " << what_ << ": lights " << done << "/" << total << ", " << static_cast<int>(elapsed) << " s";
-    if (done < total && done > 0) err_ << ", about " << static_cast<int>(elapsed * static_cast<double>(total - done) / static_cast<double>(done)) << " s left";
-    err_ << "\n";
-  }
-
- private:
-  std::ostream& err_;
-  bool quiet_;
-  std::string what_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
-};
 
 void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
   ScoreOptions options;
@@ -68,21 +47,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
   if (a.render && !a.render->empty() && a.plants.size() > 1)
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
 
-  // The sky: a directory, or the sky flags (any of them given means inline).
-  SkySource sky;
-  if (!a.sky_dir.empty()) {
-    for (const CLI::Option* o : app.get_options())
-      if (o->get_group().find("Time") == 0 || o->get_group() == "Sky" || o->get_group() == "Lights" ||
-          o->get_group() == "Place")
-        if (o->count() > 0)
-          throw InputError("--sky reads the lights from a directory; it cannot be combined with " + o->get_name());
-    sky = read_sky_directory(a.sky_dir);
-  } else {
-    SkyConditions conditions;
-    DiscretizeOptions discretize;
-    resolve_sky_flags(a.sky, conditions, discretize);
-    sky = sky_source(make_sky(conditions, discretize));
-  }
+  const SkySource sky = sky_from_flags(a.sky_dir, a.sky, app);
 
   for (const std::string& plant : a.plants) {
     Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());

@@ -2,6 +2,7 @@
 /// The sky flags that `skyleaf sky` and every command computing a sky inline share:
 /// place, time, model and discretization.
 #include <skyleaf/sky.h>
+#include <skyleaf/sky_source.h>
 
 #include <CLI/CLI.hpp>
 
@@ -40,5 +41,9 @@ void add_sky_flags(CLI::App& app, SkyFlags& flags);
 /// Turns the parsed flags into the library's inputs. Throws InputError for conflicts
 /// (a fixed sun with a date, --from without --to, …) and unparsable values.
 void resolve_sky_flags(const SkyFlags& flags, SkyConditions& conditions, DiscretizeOptions& options);
+
+/// The sky of a scoring command: the lights of `sky_dir` when it is given (then no sky
+/// flag of `app` may be, InputError otherwise), else the sky the flags describe.
+SkySource sky_from_flags(const std::string& sky_dir, const SkyFlags& flags, const CLI::App& app);
 
 }  // namespace skyleaf::cli

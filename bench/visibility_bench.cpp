@@ -241,13 +241,12 @@ void register_all() {
   for (std::size_t n : {std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     const std::string prefix = n >= 100000 ? "large/" : "";
     const std::string suffix = "/" + std::to_string(n);
-    for (BvhQuality q : {BvhQuality::kLow, BvhQuality::kMedium, BvhQuality::kHigh}) {
-      benchmark::RegisterBenchmark((prefix + "build/" + quality_name(q) + suffix).c_str(), build_benchmark, n, q, false)
-          ->Unit(benchmark::kMillisecond);
+    for (bool robust : {false, true}) {
+      for (BvhQuality q : {BvhQuality::kLow, BvhQuality::kMedium, BvhQuality::kHigh}) {
+        const std::string name = prefix + "build/" + quality_name(q) + (robust ? "_robust" : "") + suffix;
+        benchmark::RegisterBenchmark(name.c_str(), build_benchmark, n, q, robust)->Unit(benchmark::kMillisecond);
+      }
     }
-    benchmark::RegisterBenchmark((prefix + "build/high_robust" + suffix).c_str(), build_benchmark, n, BvhQuality::kHigh,
-                                 true)
-        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((prefix + "morton_order" + suffix).c_str(), morton_benchmark, n)
         ->Unit(benchmark::kMillisecond);
     for (bool morton : {true, false}) {

@@ -106,7 +106,9 @@ runs_path, doc_path, version = sys.argv[1:4]
 runs = []
 for line in open(runs_path):
     plant, sky, basis, path = line.split()
-    runs.append((plant, sky, basis, json.load(open(path))))
+    j = json.load(open(path))
+    j["_path"] = path
+    runs.append((plant, sky, basis, j))
 
 def pct(v, sign=False):
     if v is None:
@@ -120,22 +122,26 @@ out = [f"Made by `scripts/compare_study.sh` with {version}. Per-leaf errors are 
        "in %; ρ is Spearman's rank correlation of leaf irradiance; *moved* is the share of leaves whose rank moves by "
        "more than 10 % of the leaf count; *top* is the overlap of the top-10 % leaves (%).", ""]
 
-# Headline: per sky and baseline, the median over plants (diffuse-only basis).
-out += ["### Headline (diffuse-only basis): median over the plants", "",
-        "| sky | baseline | total Δ | median | p95 | max | ρ | moved | top |", "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+# Headline: per basis, sky and baseline, the median over the plants of each statistic.
+out += ["### Headline: median over the plants", "",
+        "| basis | sky | baseline | total Δ | median | p95 | max | ρ | moved | top |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
 skies = sorted({r[1] for r in runs}, key=["clear-52N", "clear-13N", "overcast"].index)
 labels = [b["label"] for b in runs[0][3]["baselines"]]
 def median(xs):
     xs = [x for x in xs if x is not None]
     return statistics.median(xs) if xs else None
-for sky in skies:
-    for i, label in enumerate(labels):
-        st = [r[3]["baselines"][i]["stats"] for r in runs if r[1] == sky and r[2] == "diffuse-only"]
-        m = lambda k: median([s[k] for s in st])
-        out.append(f"| {sky} | {label} | {pct(m('total_relative_difference'), True)} | "
-                   f"{pct(m('median_abs_relative_difference'))} | {pct(m('p95_abs_relative_difference'))} | "
-                   f"{pct(m('max_abs_relative_difference'))} | {rho(m('spearman'))} | {pct(m('share_rank_moved'))} | "
-                   f"{pct(m('top_overlap'))} |")
+for basis in ["diffuse-only", "keep-sun", "global"]:
+    for sky in skies:
+        for i, label in enumerate(labels):
+            st = [r[3]["baselines"][i]["stats"] for r in runs if r[1] == sky and r[2] == basis]
+            if not st:
+                continue
+            m = lambda k: median([s[k] for s in st])
+            out.append(f"| {basis} | {sky} | {label} | {pct(m('total_relative_difference'), True)} | "
+                       f"{pct(m('median_abs_relative_difference'))} | {pct(m('p95_abs_relative_difference'))} | "
+                       f"{pct(m('max_abs_relative_difference'))} | {rho(m('spearman'))} | "
+                       f"{pct(m('share_rank_moved'))} | {pct(m('top_overlap'))} |")
 out.append("")
 
 def table(basis, title):
@@ -156,6 +162,32 @@ def table(basis, title):
 out += table("diffuse-only", "Diffuse light only (default): the sky's shape, sun and ground left out on both sides")
 out += table("keep-sun", "`--keep-sun`: the whole light, the reference's sun and ground kept, only the diffuse part replaced")
 out += table("global", "`--global`: the baseline replaces the sun too (what a model lit by the uniform sky alone gets)")
+
+# Which leaves: the signed relative difference by how well lit a leaf is under the
+# reference, for the plants with enough leaves to make deciles (≥ 100).
+import csv, os
+def deciles(path, key):
+    rows = [r for r in csv.DictReader(l for l in open(path) if not l.startswith("#"))]
+    rows = [r for r in rows if r[key + "_relative_difference"] != ""]
+    rows.sort(key=lambda r: float(r["reference_irradiance_w_m2"]))
+    n = len(rows)
+    k = max(1, (n + 9) // 10)
+    rel = lambda part: statistics.median(float(r[key + "_relative_difference"]) for r in part)
+    return rel(rows[:k]), rel(rows[k:n - k]), rel(rows[n - k:])
+out += ["### Which leaves: signed relative difference by how well lit the leaf is", "",
+        "Median of (baseline − reference) / reference over the leaves least lit by the reference sky (bottom 10 % by "
+        "irradiance), the middle 80 % and the best lit (top 10 %), in %.", "",
+        "| plant | basis | sky | baseline | least-lit 10 % | middle 80 % | best-lit 10 % |", "|---|---|---|---|---:|---:|---:|"]
+for plant, sky, basis, j in runs:
+    if j["reference"]["receiving_leaves"] < 100 or basis == "keep-sun":
+        continue
+    path = os.path.splitext(j["_path"])[0] + ".csv"
+    for b in j["baselines"]:
+        if not b["key"].startswith("uniform"):
+            continue
+        lo, mid, hi = deciles(path, b["key"])
+        out.append(f"| {plant} | {basis} | {sky} | {b['label']} | {pct(lo, True)} | {pct(mid, True)} | {pct(hi, True)} |")
+out.append("")
 
 doc = open(doc_path).read()
 begin, end = "<!-- BEGIN compare_study -->", "<!-- END compare_study -->"

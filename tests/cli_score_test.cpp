@@ -1,6 +1,6 @@
 // `skyleaf score` as a user meets it: the files it writes, and bad input refused
 // with exit code 2 and no output.
-#include "cli.h"
+#include "cli_run.h"
 
 #include "skyleaf/mesh_io.h"
 #include "test_util.h"
@@ -15,16 +15,8 @@
 namespace skyleaf {
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = test::CliResult;
+Result run(const std::vector<std::string>& args) { return test::run_cli(args); }
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);

@@ -1,5 +1,5 @@
 // The CLI as a user meets it: exit codes, messages, and the files of `skyleaf sky`.
-#include "cli.h"
+#include "cli_run.h"
 
 #include "skyleaf/exr.h"
 #include "skyleaf/lights_io.h"
@@ -14,16 +14,8 @@
 namespace skyleaf {
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = test::CliResult;
+Result run(const std::vector<std::string>& args) { return test::run_cli(args); }
 
 TEST(CliSky, WritesEveryOutput) {
   test::TempDir dir;

@@ -2,7 +2,7 @@
 // score alike, the statistics on a hand-worked case, and the command line.
 #include "skyleaf/compare.h"
 
-#include "cli.h"
+#include "cli_run.h"
 #include "skyleaf/brute_force_occluder.h"
 #include "skyleaf/compare_output.h"
 #include "skyleaf/discretize.h"
@@ -196,16 +196,8 @@ TEST(Compare, OptionsAreValidated) {
 
 // ---- the command line ----
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = test::CliResult;
+Result run(const std::vector<std::string>& args) { return test::run_cli(args); }
 
 // Two leaves: the upper one shades the lower one's centroids (as in cli_score_test).
 const char* kTwoLeaves =

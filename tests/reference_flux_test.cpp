@@ -182,12 +182,21 @@ TEST(ReferenceFlux, LeafInsideAClosedBoxGetsExactlyZero) {
   }
 }
 
-// ~50 tilted leaves scattered in a 1 m × 1 m × 0.7 m box, not touching each other,
-// each a k × k grid of quads. Returns the leaf normals.
-std::vector<Vec3> random_scene(SceneBuilder& s, int leaves, int k) {
+// `leaves` tilted leaves scattered in a 1 m × 1 m × 0.7 m box, not touching each
+// other, each a k × k grid of quads, then (with `probe`) one more leaf below all of
+// them, so that nothing can come between it and the ground. Returns the leaf normals.
+std::vector<Vec3> random_scene(SceneBuilder& s, int leaves, int k, bool probe = false) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec3> centres, normals;
+  const auto add = [&](const Vec3& c, double beta, double azimuth, double w, double l) {
+    const Vec3 n = direction_from_zenith_azimuth(beta, azimuth);
+    const Vec3 e1 = glm::normalize(glm::cross(Vec3{0, 0, 1}, n) + Vec3{1e-9, 0, 0});
+    const Vec3 e2 = glm::cross(n, e1);
+    s.add_patch(c - 0.5 * w * e1 - 0.5 * l * e2, w * e1, l * e2, k, "leaf_" + std::to_string(centres.size()));
+    centres.push_back(c);
+    normals.push_back(glm::normalize(glm::cross(e1, e2)));
+  };
   while (static_cast<int>(centres.size()) < leaves) {
     const Vec3 c{u(gen) - 0.5, u(gen) - 0.5, 0.1 + 0.7 * u(gen)};
     bool clear = true;
@@ -195,64 +204,101 @@ std::vector<Vec3> random_scene(SceneBuilder& s, int leaves, int k) {
     if (!clear) continue;
     const double beta = deg_to_rad(80.0) * u(gen), azimuth = kTwoPi * u(gen);
     const double w = 0.06 + 0.04 * u(gen), l = 0.08 + 0.04 * u(gen);
-    const Vec3 n = direction_from_zenith_azimuth(beta, azimuth);
-    const Vec3 e1 = glm::normalize(glm::cross(Vec3{0, 0, 1}, n) + Vec3{1e-9, 0, 0});
-    const Vec3 e2 = glm::cross(n, e1);
-    s.add_patch(c - 0.5 * w * e1 - 0.5 * l * e2, w * e1, l * e2, k, "leaf_" + std::to_string(centres.size()));
-    centres.push_back(c);
-    normals.push_back(n);
+    add(c, beta, azimuth, w, l);
   }
+  if (probe) add({0.05, -0.1, -0.2}, deg_to_rad(60.0), deg_to_rad(200.0), 0.1, 0.1);
   return normals;
+}
+
+// Largest |discretized − reference| / s.e. over the leaves, for one flux component.
+template <typename Scored, typename Ref>
+double worst_z(const std::vector<LeafFlux>& disc, const ReferenceResult& ref, Scored scored, Ref reference) {
+  double worst = 0.0;
+  for (std::size_t l = 0; l < disc.size(); ++l) {
+    const auto [value, se] = reference(ref.leaves[l]);
+    const double diff = std::abs(scored(disc[l]) - value);
+    worst = std::max(worst, diff == 0.0 ? 0.0 : diff / se);
+  }
+  return worst;
 }
 
 TEST(ReferenceFlux, AgreesWithTheDiscretizedIntegratorOnARandomScene) {
   SceneBuilder s;
-  const int kk = getenv("REF_K") ? atoi(getenv("REF_K")) : 2;
-  const int nn = getenv("REF_N") ? atoi(getenv("REF_N")) : 2048;
-  const std::vector<Vec3> normals = random_scene(s, 50, kk);
+  random_scene(s, 50, 2, true);
   const EmbreeScene scene(s.mesh);
   const Sky sky = clear_summer_sky(4096);
   ASSERT_EQ(sky.budget.sun_lights, 1);
   FluxOptions fo;
   fo.samples = 16;
   const std::vector<LeafFlux> disc = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sky.lights, scene, fo), {});
+  // N = 512 gives per-leaf standard errors of ~0.3–1.3 %: the integrator's own
+  // point-sampling error at m = 16 (~1 % on a partly sunlit leaf of 8 triangles; see
+  // the next test) must fit in 4 of them, so a much finer reference would fail on
+  // the integrator's error, not on the sky's.
   const ReferenceResult ref =
-      compute_reference_flux(s.mesh, {}, sky, scene, reference_options(nn, ReferenceGround::kSingleLight));
+      compute_reference_flux(s.mesh, {}, sky, scene, reference_options(512, ReferenceGround::kSingleLight));
   ASSERT_EQ(disc.size(), ref.leaves.size());
-  if (getenv("REF_EXPERIMENT")) {
-    double mr = 0; for (auto& r : ref.leaves) mr = std::max(mr, r.relative_se());
-    std::printf("k=%d N=%d max rel se %.4f\n", kk, nn, mr);
-    for (int m : {16, 64, 256, 1024}) {
-      FluxOptions fm; fm.samples = m;
-      std::vector<Light> sl; for (const Light& L : sky.lights) if (L.kind != LightKind::kSky) sl.push_back(L);
-      const std::vector<LeafFlux> dm = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sl, scene, fm), {});
-      double worst_g = 0, worst_t = 0, worst_s = 0;
-      for (std::size_t l = 0; l < dm.size(); ++l) {
-        const LeafReference& r = ref.leaves[l];
-        worst_g = std::max(worst_g, std::abs(dm[l].flux_ground_w - r.ground_w) / (r.ground_se_w + 1e-12));
-        worst_s = std::max(worst_s, std::abs(dm[l].flux_sun_w - r.sun_w) / (r.sun_se_w + 1e-12));
-        worst_t = std::max(worst_t, std::abs(dm[l].flux_w - r.flux_w) / (r.se_w + 1e-12));
-      }
-      { std::size_t wl = 0; double wz = 0; for (std::size_t l = 0; l < dm.size(); ++l) { double zz = std::abs(dm[l].flux_sun_w - ref.leaves[l].sun_w) / (ref.leaves[l].sun_se_w + 1e-12); if (zz > wz) { wz = zz; wl = l; } }
-        std::printf("  worst sun leaf %zu: disc %.6f ref %.6f se %.6f sunlit %.4f\n", wl, dm[wl].flux_sun_w, ref.leaves[wl].sun_w, ref.leaves[wl].sun_se_w, dm[wl].sunlit_fraction); }
-      std::printf("m=%d worst z: ground %.2f sun %.2f total %.2f\n", m, worst_g, worst_s, worst_t);
-    }
-  }
   double worst = 0.0;
   for (std::size_t l = 0; l < disc.size(); ++l) {
     const LeafReference& r = ref.leaves[l];
-    const double z = (disc[l].flux_w - r.flux_w) / r.se_w;
-    worst = std::max(worst, std::abs(z));
-    EXPECT_LT(std::abs(z), 4.0) << r.name << ": discretized " << disc[l].flux_w << " W, reference " << r.flux_w
-                                << " ± " << r.se_w << " W";
-    EXPECT_NEAR(disc[l].flux_ground_w, r.ground_w, 4 * r.ground_se_w + 1e-12) << r.name;
+    worst = std::max(worst, std::abs(disc[l].flux_w - r.flux_w) / r.se_w);
+    EXPECT_GT(r.se_w, 0.0);
+    EXPECT_LT(std::abs(disc[l].flux_w - r.flux_w), 4.0 * r.se_w)
+        << r.name << ": discretized " << disc[l].flux_w << " W, reference " << r.flux_w << " ± " << r.se_w << " W";
   }
-  std::printf("worst |z| = %.2f over %zu leaves, reference rays %llu\n", worst, disc.size(),
-              static_cast<unsigned long long>(ref.rays));
+  std::printf("worst |z| %.2f over %zu leaves; largest relative s.e. %.2f %%\n", worst, disc.size(),
+              100 * ref.max_relative_se);
+}
 
-  // The isotropic ground against the single upward light: for a leaf nothing lies
-  // below, the difference is b·E_h·A·[(1 − cos β)/2 − max(0, −cos β)] on each face
-  // (β of the back face = π − β), i.e. b·E_h·A·(1 − |cos β|) over both.
+TEST(ReferenceFlux, IntegratorSamplePointsConvergeToTheReference) {
+  // The sun and the ground light are the same parallel lights on both sides, so what
+  // is left is how the triangle is sampled: the integrator's m stratified points
+  // against uniform random points. With m = 1024 it must agree within the reference's
+  // much smaller errors; m = 16 is visibly further off.
+  SceneBuilder s;
+  random_scene(s, 50, 2, true);
+  const EmbreeScene scene(s.mesh);
+  const Sky sky = clear_summer_sky(4);
+  std::vector<Light> deltas;
+  for (const Light& l : sky.lights)
+    if (l.kind != LightKind::kSky) deltas.push_back(l);
+  ASSERT_EQ(deltas.size(), 2u);
+  SkyRadiance none;  // no diffuse sky: the reference sees the deltas alone
+  Sky only = sky;
+  only.radiance = none;
+  const ReferenceResult ref =
+      compute_reference_flux(s.mesh, {}, only, scene, reference_options(4096, ReferenceGround::kSingleLight));
+  const auto sun = [](const LeafReference& r) { return std::pair{r.sun_w, r.sun_se_w}; };
+  const auto ground = [](const LeafReference& r) { return std::pair{r.ground_w, r.ground_se_w}; };
+  double previous = 1e9;
+  for (int m : {16, 1024}) {
+    FluxOptions fo;
+    fo.samples = m;
+    const std::vector<LeafFlux> disc = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, deltas, scene, fo), {});
+    const double z_sun = worst_z(disc, ref, [](const LeafFlux& f) { return f.flux_sun_w; }, sun);
+    const double z_ground = worst_z(disc, ref, [](const LeafFlux& f) { return f.flux_ground_w; }, ground);
+    std::printf("m = %d: worst |z| sun %.2f, ground light %.2f (N = 4096)\n", m, z_sun, z_ground);
+    if (m == 1024) {
+      EXPECT_LT(z_sun, 4.0);
+      EXPECT_LT(z_ground, 4.0);
+    }
+    EXPECT_LT(std::max(z_sun, z_ground), previous);
+    previous = std::max(z_sun, z_ground);
+    for (std::size_t l = 0; l < disc.size(); ++l) EXPECT_EQ(ref.leaves[l].sky_w, 0.0);
+  }
+}
+
+TEST(ReferenceFlux, IsotropicGroundMinusTheSingleLightIsTheViewFactorDifference) {
+  // For a leaf nothing lies below, the isotropic ground gives each face
+  // b·E_h·(1 − cos β)/2 and the single upward light b·E_h·max(0, −cos β) (β of the
+  // back face = π − β): b·E_h·A·(1 − |cos β|) over both faces.
+  SceneBuilder s;
+  const std::vector<Vec3> normals = random_scene(s, 50, 2, true);
+  const EmbreeScene scene(s.mesh);
+  const Sky sky = clear_summer_sky(4096);
+  FluxOptions fo;
+  fo.samples = 16;
+  const std::vector<LeafFlux> disc = leaf_fluxes(s.mesh, compute_flux(s.mesh, {}, sky.lights, scene, fo), {});
   const ReferenceResult iso =
       compute_reference_flux(s.mesh, {}, sky, scene, reference_options(2048, ReferenceGround::kIsotropic));
   const double ground_e = sky.options.albedo * sky.budget.global_horizontal;
@@ -265,13 +311,15 @@ TEST(ReferenceFlux, AgreesWithTheDiscretizedIntegratorOnARandomScene) {
         if (s.mesh.triangle_leaf[t] == l) top = std::max(top, z);
         else lowest_other = std::min(lowest_other, z);
       }
-    if (lowest_other < top) continue;  // something could shade the ground: formula does not apply
+    if (lowest_other < top) continue;  // something may come between it and the ground
     ++checked;
     const double cb = normals[l].z, a = iso.leaves[l].triangle_area_m2;
-    const double per_face = (1 - cb) / 2 - std::max(0.0, -cb) + (1 + cb) / 2 - std::max(0.0, cb);
-    EXPECT_NEAR(iso.leaves[l].ground_w - disc[l].flux_ground_w, ground_e * a * per_face, 4 * iso.leaves[l].ground_se_w);
+    const double both_faces = (1 - cb) / 2 - std::max(0.0, -cb) + (1 + cb) / 2 - std::max(0.0, cb);
+    EXPECT_NEAR(iso.leaves[l].ground_w - disc[l].flux_ground_w, ground_e * a * both_faces, 4 * iso.leaves[l].ground_se_w)
+        << iso.leaves[l].name;
+    EXPECT_NEAR(disc[l].flux_ground_w, ground_e * a * std::abs(cb), 1e-12) << "the probe sees the ground light unshaded";
   }
-  EXPECT_GE(checked, 1);
+  EXPECT_EQ(checked, 1) << "the probe leaf";
 }
 
 std::vector<uint64_t> bits(const ReferenceResult& r) {

@@ -492,20 +492,31 @@ TEST_P(EmbreeModeTest, ZeroRaysWriteNothing) {
 
 INSTANTIATE_TEST_SUITE_P(AllModes, EmbreeModeTest, ::testing::ValuesIn(kAllModes), mode_test_name);
 
-TEST(EmbreeScene, RobustFlagGivesTheSameAnswersOnRandomScenes) {
-  std::mt19937_64 rng(3);
+TEST(EmbreeScene, EveryBuildQualityAndTheRobustFlagAgreeWithTheBruteForce) {
+  std::mt19937_64 rng(29);
   const Mesh mesh = random_scene(rng, 300);
-  EmbreeSceneOptions robust_options;
-  robust_options.robust = true;
-  const EmbreeScene fast(mesh), robust(mesh, robust_options);
+  const BruteForceOccluder brute(mesh);
   std::uniform_real_distribution<double> u(-0.2, 1.2);
-  std::vector<Vec3> origins(5000);
+  std::vector<Vec3> origins(3000);
   for (Vec3& o : origins) o = {u(rng), u(rng), u(rng)};
   const Vec3 dir = random_unit(rng);
-  const auto a = query(fast, origins, dir, kInf), b = query(robust, origins, dir, kInf);
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) differ += a[i] != b[i];
-  EXPECT_LE(differ, 2u);
+  const auto want = query(brute, origins, dir, kInf);
+  for (BvhQuality quality : {BvhQuality::kLow, BvhQuality::kMedium, BvhQuality::kHigh}) {
+    for (bool robust : {false, true}) {
+      EmbreeSceneOptions options;
+      options.quality = quality;
+      options.robust = robust;
+      const auto got = query(EmbreeScene(mesh, options), origins, dir, kInf);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        if (got[i] != want[i]) {
+          ++differ;
+          EXPECT_TRUE(grazes(mesh, origins[i], dir, kInf, 1e-6));
+        }
+      }
+      EXPECT_LE(differ, 2u) << "quality " << static_cast<int>(quality) << " robust " << robust;
+    }
+  }
 }
 
 TEST(EmbreeScene, ReportsBuildStatisticsAndName) {

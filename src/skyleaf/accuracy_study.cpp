@@ -107,7 +107,7 @@ ReferenceOptions study_reference_options() {
   ReferenceOptions o;
   o.samples_per_side = 256;
   o.ground = ReferenceGround::kSingleLight;
-  o.target_relative_se = 0.002;
+  o.target_relative_se = 0.0005;
   o.max_samples_per_side = 1 << 14;
   return o;
 }
@@ -147,10 +147,13 @@ AccuracyStudy run_accuracy_study(const std::string& plant_path, const ScoreOptio
     if (!is_valid_sample_count(m)) throw InputError("study sample count " + std::to_string(m) + " is not a square in [1, 1024]");
   if (options.lights.empty() || options.samples.empty()) throw InputError("the study needs at least one p and one m");
   validate(options.reference);
+  if (!(options.exclude_below >= 0.0 && options.exclude_below < 1.0))
+    throw InputError("study exclusion fraction " + std::to_string(options.exclude_below) + " is outside [0, 1)");
   const std::vector<AccuracySky> skies = options.skies.empty() ? default_accuracy_skies() : options.skies;
 
   AccuracyStudy study;
   study.plant_path = plant_path;
+  study.exclude_below = options.exclude_below;
   MeshLoadReport report;
   const Mesh mesh = load_mesh(plant_path, score.load, &report);
   const std::vector<uint8_t> receiver = select_receivers(mesh, score.receivers);
@@ -224,10 +227,10 @@ std::string format_accuracy_table(const AccuracyStudy& study) {
        << " W/m²), albedo " << s.sky.discretize.albedo << ".\n";
     os << "Reference (ground: " << reference_ground_name(r.ground)
        << "): " << with_commas(r.rays) << " rays, " << with_commas(r.samples) << " samples, up to "
-       << s.reference_max_samples << " per triangle side in " << r.rounds << " rounds, "
+       << s.reference_max_samples << " per triangle side in " << r.rounds << (r.rounds == 1 ? " round, " : " rounds, ")
        << fixed(s.reference_seconds, 1) << " s; largest per-leaf relative standard error "
        << percent(r.max_relative_se) << (r.converged ? "" : " (target not reached)") << ".\n";
-    os << "Leaves compared: " << first.compared << "; excluded (reference flux < 1e-3 of the median leaf): "
+    os << "Leaves compared: " << first.compared << "; excluded (reference flux < " << study.exclude_below << " of the median leaf): "
        << first.excluded << ".\n\n";
     os << "| p | m | median | p95 | max | total canopy | rays | trace s | sky s |\n";
     os << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -245,6 +248,50 @@ std::string format_accuracy_table(const AccuracyStudy& study) {
          << " has median " << percent(e.median) << ", p95 " << percent(e.p95) << ", max " << percent(e.max)
          << ", total canopy " << percent(e.total) << ": the cost of the single upward ground light.\n";
     }
+  }
+  return os.str();
+}
+
+std::string accuracy_reading(const AccuracyStudy& study, double median_target, double p95_target) {
+  std::ostringstream os;
+  os << "\n## Reading\n\nTargets: median ≤ " << percent(median_target) << " and p95 ≤ " << percent(p95_target)
+     << " per-leaf relative error.\n\n";
+  for (const AccuracySkyResult& s : study.skies) {
+    std::vector<int> ms;
+    for (const AccuracyRow& r : s.rows)
+      if (std::find(ms.begin(), ms.end(), r.samples) == ms.end()) ms.push_back(r.samples);
+    os << "- **" << s.sky.label << "**:";
+    for (int m : ms) {
+      int p_median = 0, p_p95 = 0;
+      for (const AccuracyRow& r : s.rows) {
+        if (r.samples != m) continue;
+        if (!p_median && r.error.median <= median_target) p_median = r.lights;
+        if (!p_p95 && r.error.p95 <= p95_target) p_p95 = r.lights;
+      }
+      os << " m = " << m << ": median from p = " << (p_median ? std::to_string(p_median) : "— (never)")
+         << ", p95 from p = " << (p_p95 ? std::to_string(p_p95) : "— (never)") << ";";
+    }
+    const AccuracyRow* cheapest = nullptr;
+    for (const AccuracyRow& r : s.rows)
+      if (r.error.median <= median_target && r.error.p95 <= p95_target && (!cheapest || r.rays < cheapest->rays))
+        cheapest = &r;
+    // How much m matters: the largest spread of the median over m at one p.
+    double spread = 0.0;
+    int spread_p = 0;
+    for (const AccuracyRow& a : s.rows)
+      for (const AccuracyRow& b : s.rows)
+        if (a.lights == b.lights && b.error.median - a.error.median > spread) {
+          spread = b.error.median - a.error.median;
+          spread_p = a.lights;
+        }
+    if (ms.size() > 1)
+      os << " across m at one p the median moves by at most " << percent(spread) << " (p = " << spread_p << ");";
+    if (cheapest)
+      os << " cheapest meeting both: p = " << cheapest->lights << ", m = " << cheapest->samples << " ("
+         << with_commas(cheapest->rays) << " rays, " << fixed(cheapest->trace_seconds, 2) << " s; median "
+         << percent(cheapest->error.median) << ", p95 " << percent(cheapest->error.p95) << ").\n";
+    else
+      os << " no row meets both.\n";
   }
   return os.str();
 }

@@ -29,7 +29,7 @@ std::vector<AccuracySky> default_accuracy_skies();
 
 /// The reference settings the study uses by default: the Sky's single upward ground
 /// light (so the table measures the sky and sample-point error alone), 256 samples per
-/// triangle side, doubled until every leaf's relative standard error is < 0.2 %.
+/// triangle side, doubled until every leaf's relative standard error is < 0.05 %.
 ReferenceOptions study_reference_options();
 
 struct AccuracyStudyOptions {
@@ -84,6 +84,7 @@ struct AccuracyStudy {
   std::string plant_path;
   std::size_t triangles = 0, receiver_triangles = 0, leaves = 0;
   std::string visibility;  ///< back end of the scoring
+  double exclude_below = 0.0;  ///< AccuracyStudyOptions::exclude_below used
   std::vector<AccuracySkyResult> skies;
 };
 
@@ -96,6 +97,11 @@ AccuracyStudy run_accuracy_study(const std::string& plant_path, const ScoreOptio
 /// The study as Markdown: per sky, the reference's rays and largest per-leaf relative
 /// standard error, then one table row per (p, m).
 std::string format_accuracy_table(const AccuracyStudy& study);
+
+/// A generated reading of the table, per sky: for each m the smallest p whose median
+/// error is ≤ `median_target` and the smallest whose p95 is ≤ `p95_target`, and the
+/// cheapest (fewest rays) row meeting both, as Markdown bullet points.
+std::string accuracy_reading(const AccuracyStudy& study, double median_target = 0.01, double p95_target = 0.05);
 
 /// run_accuracy_study + format_accuracy_table.
 std::string score_accuracy_table(const std::string& plant_path, const ScoreOptions& score,

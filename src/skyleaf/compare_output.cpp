@@ -1,6 +1,7 @@
 #include "skyleaf/compare_output.h"
 
 #include "skyleaf/atomic_file.h"
+#include "skyleaf/csv_format.h"
 #include "skyleaf/colormap.h"
 #include "skyleaf/error.h"
 #include "skyleaf/mesh_io.h"
@@ -22,26 +23,8 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-std::string num(double v) {
-  if (std::isnan(v)) return "";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v == 0.0 ? 0.0 : v);
-  return buf;
-}
-
 // JSON has no NaN: an undefined statistic is null, as the header promises.
 json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-int64_t leaf_id(const Mesh& mesh, uint32_t leaf) {
-  return mesh.leaves[leaf].file_id >= 0 ? mesh.leaves[leaf].file_id : static_cast<int64_t>(leaf);
-}
 
 const char* flux_unit(const SkySource& sky) { return sky.relative ? "Lz sr m2" : "W"; }
 const char* irradiance_unit(const SkySource& sky) { return sky.relative ? "Lz sr" : "W m-2"; }
@@ -74,7 +57,7 @@ json worst_leaves(const PlantComparison& c, const BaselineComparison& b, std::si
   if (order.size() > count) order.resize(count);
   json list = json::array();
   for (std::size_t i : order)
-    list.push_back({{"leaf_id", leaf_id(c.mesh, c.reference[i].leaf)},
+    list.push_back({{"leaf_id", leaf_output_id(c.mesh, c.reference[i].leaf)},
                     {"name", c.reference[i].name},
                     {"reference_flux", c.reference[i].flux_w},
                     {"baseline_flux", b.leaves[i].flux_w},
@@ -109,11 +92,11 @@ std::string compare_csv(const PlantComparison& c, const SkySource& sky) {
   os << '\n';
   for (std::size_t i = 0; i < c.reference.size(); ++i) {
     const LeafFlux& l = c.reference[i];
-    os << leaf_id(c.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << num(l.leaf_area_m2) << ',' << num(l.flux_w)
-       << ',' << num(l.irradiance_w_m2) << ',' << num(c.reference_ranks[i]);
+    os << leaf_output_id(c.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << csv_number(l.leaf_area_m2) << ',' << csv_number(l.flux_w)
+       << ',' << csv_number(l.irradiance_w_m2) << ',' << csv_number(c.reference_ranks[i]);
     for (const BaselineComparison& b : c.baselines)
-      os << ',' << num(b.leaves[i].flux_w) << ',' << num(b.leaves[i].irradiance_w_m2) << ',' << num(b.relative[i])
-         << ',' << num(b.ranks[i]);
+      os << ',' << csv_number(b.leaves[i].flux_w) << ',' << csv_number(b.leaves[i].irradiance_w_m2) << ',' << csv_number(b.relative[i])
+         << ',' << csv_number(b.ranks[i]);
     os << '\n';
   }
   return os.str();
@@ -142,9 +125,9 @@ std::string compare_json(const PlantComparison& c, const SkySource& sky, const C
       {"rank", "by leaf irradiance (flux / one-sided area), 1 = highest, ties share the average rank"},
       {"spearman", "Pearson correlation of the average ranks of leaf irradiance; null when undefined"},
       {"share_rank_moved", "share of leaves whose rank changes by more than rank_move_threshold = " +
-                               num(o.rank_move_share) + " x leaves"},
+                               csv_number(o.rank_move_share) + " x leaves"},
       {"top_overlap", "|top k by reference irradiance and top k by baseline irradiance| / k, k = ceil(" +
-                          num(o.top_share) + " x leaves); equal irradiances in leaf order"}};
+                          csv_number(o.top_share) + " x leaves); equal irradiances in leaf order"}};
   double area = 0.0;
   for (const LeafFlux& l : c.reference) area += l.leaf_area_m2;
   json ref;

@@ -29,6 +29,12 @@ struct Mesh {
   const Vec3& corner(std::size_t t, int c) const { return positions[triangles[t][static_cast<std::size_t>(c)]]; }
 };
 
+/// The id a leaf is reported under: the file's own (PLY leaf_id) when it has one,
+/// else its index.
+inline int64_t leaf_output_id(const Mesh& mesh, uint32_t leaf) {
+  return mesh.leaves[leaf].file_id >= 0 ? mesh.leaves[leaf].file_id : static_cast<int64_t>(leaf);
+}
+
 /// Area of triangle t, m².
 double triangle_area(const Mesh& mesh, std::size_t t);
 /// Unit normal of triangle t (right-hand rule on its corner order); (0,0,0) if degenerate.

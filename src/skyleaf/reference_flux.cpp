@@ -86,9 +86,9 @@ struct Delta {
 };
 
 struct Setup {
-  const Mesh* mesh;
-  const Sky* sky;
-  const VisibilityQuery* visibility;
+  const Mesh* mesh = nullptr;
+  const Sky* sky = nullptr;
+  const VisibilityQuery* visibility = nullptr;
   std::vector<Delta> suns;
   Delta ground_light{{0.0, 0.0, -1.0}, 0.0};
   double ground_radiance = 0.0;
@@ -286,7 +286,11 @@ ReferenceResult compute_reference_flux(const Mesh& mesh, const std::vector<uint8
                                        const VisibilityQuery& visibility, const ReferenceOptions& options) {
   validate(options);
   SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
-  Setup s{&mesh, &sky, &visibility, {}, {}, 0.0, 0.0, 0.0, options.sides == Sides::kTwo};
+  Setup s;
+  s.mesh = &mesh;
+  s.sky = &sky;
+  s.visibility = &visibility;
+  s.two_sides = options.sides == Sides::kTwo;
   for (const Light& l : sky.lights) {
     if (l.kind == LightKind::kSun && l.excitance > 0.0) s.suns.push_back({l.direction, l.excitance});
     if (l.kind == LightKind::kGround && options.ground == ReferenceGround::kSingleLight)

@@ -1,6 +1,7 @@
 #include "skyleaf/score_output.h"
 
 #include "skyleaf/atomic_file.h"
+#include "skyleaf/csv_format.h"
 #include "skyleaf/error.h"
 #include "skyleaf/png_io.h"
 #include "skyleaf/sky_summary.h"
@@ -15,23 +16,6 @@
 
 namespace skyleaf {
 namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v == 0.0 ? 0.0 : v);
-  return buf;
-}
-
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-int64_t leaf_id(const Mesh& mesh, uint32_t leaf) {
-  return mesh.leaves[leaf].file_id >= 0 ? mesh.leaves[leaf].file_id : static_cast<int64_t>(leaf);
-}
 
 }  // namespace
 
@@ -69,11 +53,11 @@ std::string leaves_csv(const PlantScore& s, const SkySource& sky) {
         "flux_back_w,sunlit_fraction,closed_shell"
      << (energy ? ",energy_j" : "") << "\n";
   for (const LeafFlux& l : s.leaves) {
-    os << leaf_id(s.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << l.triangles << ',' << num(l.leaf_area_m2) << ','
-       << num(l.flux_w) << ',' << num(l.irradiance_w_m2) << ',' << num(l.flux_sun_w) << ',' << num(l.flux_sky_w) << ','
-       << num(l.flux_ground_w) << ',' << num(l.flux_front_w) << ',' << num(l.flux_back_w) << ','
-       << num(l.sunlit_fraction) << ',' << (l.closed_shell ? 1 : 0);
-    if (energy) os << ',' << num(l.flux_w * sky.span_seconds);
+    os << leaf_output_id(s.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << l.triangles << ',' << csv_number(l.leaf_area_m2) << ','
+       << csv_number(l.flux_w) << ',' << csv_number(l.irradiance_w_m2) << ',' << csv_number(l.flux_sun_w) << ',' << csv_number(l.flux_sky_w) << ','
+       << csv_number(l.flux_ground_w) << ',' << csv_number(l.flux_front_w) << ',' << csv_number(l.flux_back_w) << ','
+       << csv_number(l.sunlit_fraction) << ',' << (l.closed_shell ? 1 : 0);
+    if (energy) os << ',' << csv_number(l.flux_w * sky.span_seconds);
     os << '\n';
   }
   return os.str();

@@ -31,24 +31,22 @@ constexpr std::size_t kStreamBlock = 256;
 /// application thread changes mode behind its back. (No measurable effect on the
 /// benchmark canopy, whose directions have no tiny components; two MXCSR writes per
 /// batch of thousands of rays cost nothing.)
+#ifdef SKYLEAF_HAVE_MXCSR
 class DenormalsAreZeroScope {
  public:
-#ifdef SKYLEAF_HAVE_MXCSR
   DenormalsAreZeroScope() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | kFtz | kDaz); }
   ~DenormalsAreZeroScope() { _mm_setcsr(saved_); }
+  DenormalsAreZeroScope(const DenormalsAreZeroScope&) = delete;
+  DenormalsAreZeroScope& operator=(const DenormalsAreZeroScope&) = delete;
 
  private:
   static constexpr unsigned kFtz = 0x8000;  // MXCSR bit 15
   static constexpr unsigned kDaz = 0x0040;  // MXCSR bit 6
   unsigned saved_;
-
- public:
-#else
-  DenormalsAreZeroScope() = default;
-#endif
-  DenormalsAreZeroScope(const DenormalsAreZeroScope&) = delete;
-  DenormalsAreZeroScope& operator=(const DenormalsAreZeroScope&) = delete;
 };
+#else
+class DenormalsAreZeroScope {};  // no MXCSR on this architecture: nothing to set
+#endif
 
 const char* error_name(RTCError code) {
   switch (code) {
@@ -69,7 +67,7 @@ RTCBuildQuality to_embree(BvhQuality quality) {
     case BvhQuality::kMedium: return RTC_BUILD_QUALITY_MEDIUM;
     case BvhQuality::kHigh: return RTC_BUILD_QUALITY_HIGH;
   }
-  return RTC_BUILD_QUALITY_HIGH;
+  return RTC_BUILD_QUALITY_MEDIUM;
 }
 
 /// One query's ray parameters, already in the scene's shifted float frame.

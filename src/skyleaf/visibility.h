@@ -29,17 +29,18 @@ enum class OcclusionMode {
 const char* occlusion_mode_name(OcclusionMode mode);
 
 /// Embree's BVH build quality (RTC_BUILD_QUALITY_LOW / MEDIUM / HIGH). HIGH adds
-/// spatial splits: 2–4× slower to build than MEDIUM, which is still well under 1 % of
-/// tracing a plant with hundreds of directions. On random leaf canopies the measured
-/// traversal gain is within noise, so HIGH is the default as the choice that cannot
-/// lose on plants with long, thin or overlapping leaves.
+/// spatial splits, which should speed up traversal, but on the benchmark canopy of
+/// small leaves it does not measurably (1 M leaves: within ±5 % of MEDIUM) while its
+/// build is 6× slower (6.1 s instead of 1.0 s for 1 M leaves on 2 cores, ~10 % of
+/// tracing them with 256 directions). MEDIUM is therefore the default; HIGH remains
+/// for plants with long, thin, overlapping leaves where spatial splits can pay off.
 enum class BvhQuality { kLow, kMedium, kHigh };
 
 /// Construction options of EmbreeScene; the defaults are what measured fastest on the
 /// development machine (2-core AMD EPYC, AVX2; see bench/visibility_bench.cpp).
 struct EmbreeSceneOptions {
   OcclusionMode mode = OcclusionMode::kStream;
-  BvhQuality quality = BvhQuality::kHigh;
+  BvhQuality quality = BvhQuality::kMedium;
   /// RTC_SCENE_FLAG_ROBUST: Embree's more accurate traversal and intersection. Without
   /// it, rays through an exact shared edge or vertex of a tessellated surface can slip
   /// through (6 % of exact edge hits, 18 % of exact vertex hits in visibility_test), but
