@@ -105,13 +105,13 @@ void BM_ScoringLoop(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(rays));
 }
 
-BENCHMARK(BM_RawSingleTriangleOrder)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_RawSingleMorton)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_RawPacket8Morton)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_RawPacket16Morton)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_RawStreamMorton)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_RawStreamCoherentMorton)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_ScoringLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_RawSingleTriangleOrder)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_RawSingleMorton)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_RawPacket8Morton)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_RawPacket16Morton)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_RawStreamMorton)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_RawStreamCoherentMorton)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_ScoringLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 }  // namespace
 }  // namespace skyleaf

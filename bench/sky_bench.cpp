@@ -34,7 +34,8 @@ BENCHMARK(BM_SkyDay)
     ->ArgsProduct({{256, 4096, 65536}, {10, 100, 1000}})
     ->ArgNames({"p", "n"})
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace skyleaf

@@ -155,8 +155,8 @@ void sample_side(const Setup& s, TriangleState& st, int k, int count, uint64_t& 
     if (sun_weight > 0.0) {
       // One sun light per sample, chosen ∝ its weight: the estimate W·V is unbiased.
       const double pick = u5 * sun_weight;
-      std::size_t j = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
-      j = std::min(j, sun_dir.size() - 1);
+      const auto chosen = std::upper_bound(cumulative.begin(), cumulative.end(), pick);
+      const std::size_t j = std::min(static_cast<std::size_t>(chosen - cumulative.begin()), sun_dir.size() - 1);
       if (escapes(s, origin, sun_dir[j], rays)) f[kSunPart] = sun_weight;
     }
     if (ground_weight > 0.0 && escapes(s, origin, s.ground_light.direction, rays)) f[kGroundPart] += ground_weight;
@@ -280,7 +280,10 @@ void validate(const ReferenceOptions& o) {
 
 double TriangleReference::se_w() const { return std::sqrt(front_se_w * front_se_w + back_se_w * back_se_w); }
 
-double LeafReference::relative_se() const { return flux_w > 0.0 ? se_w / flux_w : (se_w > 0.0 ? std::numeric_limits<double>::infinity() : 0.0); }
+double LeafReference::relative_se() const {
+  if (flux_w > 0.0) return se_w / flux_w;
+  return se_w > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
 
 ReferenceResult compute_reference_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, const Sky& sky,
                                        const VisibilityQuery& visibility, const ReferenceOptions& options) {
@@ -310,7 +313,8 @@ ReferenceResult compute_reference_flux(const Mesh& mesh, const std::vector<uint8
     TriangleState st;
     st.triangle = static_cast<uint32_t>(t);
     // One stream per (triangle, side), seeded by a hash of (seed, triangle index).
-    for (uint64_t k = 0; k < 2; ++k) st.side[k].rng = Rng(mix64(options.seed) ^ mix64(2 * static_cast<uint64_t>(t) + k + 1));
+    for (uint64_t k = 0; k < 2; ++k)
+      st.side[k].rng = Rng(mix64(options.seed) ^ mix64(2 * static_cast<uint64_t>(t) + k + 1));
     states.push_back(st);
   }
 
