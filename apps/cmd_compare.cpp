@@ -2,11 +2,11 @@
 // plant models use (uniform:N, turtle:16/46), leaf by leaf.
 #include "commands.h"
 #include "progress.h"
+#include "score_flags.h"
 #include "sky_options.h"
 
 #include <skyleaf/compare_output.h>
 #include <skyleaf/error.h>
-#include <skyleaf/triangle_samples.h>
 
 #include <chrono>
 #include <cmath>
@@ -24,12 +24,7 @@ struct CompareArgs {
   bool keep_sun = false;
   bool global = false;
   std::string output = "skyleaf-out";
-  int samples = 1;
-  std::string sides = "two";
-  std::string up = "z";
-  std::string unit = "m";
-  double north_deg = 0.0;
-  std::string receivers;
+  ScoreFlags scoring;
   bool quiet = false;
 };
 
@@ -52,19 +47,8 @@ void run_compare(const CompareArgs& a, const CLI::App& app, std::ostream& out, s
     for (const char* b : kDefaultBaselines) options.baselines.push_back(parse_baseline(b));
   options.basis = a.keep_sun ? CompareBasis::kKeepSun : a.global ? CompareBasis::kGlobal : CompareBasis::kDiffuseOnly;
   validate(options);
-  if (a.up != "z" && a.up != "y") throw InputError("--up '" + a.up + "' must be z or y");
-  options.score.load.up = a.up == "z" ? MeshLoadOptions::Up::kZ : MeshLoadOptions::Up::kY;
-  options.score.load.unit_to_m = parse_unit(a.unit);
-  if (!std::isfinite(a.north_deg)) throw InputError("--north-deg must be a number");
-  options.score.load.north_deg = a.north_deg;
-  options.score.flux.samples = a.samples;
-  if (!is_valid_sample_count(a.samples))
-    throw InputError("--samples " + std::to_string(a.samples) + " is not a square number in [1, 1024]");
-  if (a.sides != "two" && a.sides != "front") throw InputError("--sides '" + a.sides + "' must be two or front");
-  options.score.flux.sides = a.sides == "two" ? Sides::kTwo : Sides::kFront;
-  options.score.receivers = a.receivers;
-  for (const std::string& p : a.plants)
-    if (!std::filesystem::is_regular_file(p)) throw InputError("plant file '" + p + "' does not exist");
+  options.score = resolve_score_flags(a.scoring);
+  require_plant_files(a.plants);
 
   const SkySource sky = sky_from_flags(a.sky_dir, a.sky, app);
 
@@ -111,15 +95,7 @@ void add_compare_command(CLI::App& app, Command& command) {
       ->group(comparison)
       ->excludes(keep);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
-  const std::string scoring = "Scoring";
-  sub->add_option("--samples,-m", args->samples, "sample points per triangle: 1 (centroid), 4, 9, 16, …")->group(scoring);
-  sub->add_option("--sides", args->sides, "two (default: both faces receive) or front")->group(scoring);
-  sub->add_option("--receivers", args->receivers, "regular expression a leaf name must match to receive (default all)")
-      ->group(scoring);
-  const std::string mesh = "Mesh";
-  sub->add_option("--up", args->up, "the file's up axis: z (default) or y")->group(mesh);
-  sub->add_option("--unit", args->unit, "the file's length unit: m (default), cm or mm")->group(mesh);
-  sub->add_option("--north-deg", args->north_deg, "rotate the scene's north clockwise by this, degrees")->group(mesh);
+  add_score_flags(*sub, args->scoring);
   sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   sub->callback([args, sub, &command] {
     command.action = [args, sub](std::ostream& out, std::ostream& err) { run_compare(*args, *sub, out, err); };

@@ -1,6 +1,7 @@
 // `skyleaf score`: plants and a sky in; per-triangle and per-leaf light out.
 #include "commands.h"
 #include "progress.h"
+#include "score_flags.h"
 #include "sky_options.h"
 
 #include <skyleaf/error.h>
@@ -18,12 +19,7 @@ struct ScoreArgs {
   std::string sky_dir;
   SkyFlags sky;
   std::string output = "skyleaf-out";
-  int samples = 1;
-  std::string sides = "two";
-  std::string up = "z";
-  std::string unit = "m";
-  double north_deg = 0.0;
-  std::string receivers;
+  ScoreFlags scoring;
   std::optional<std::string> render;
   std::string view = "az=135,el=30";
   bool quiet = false;
@@ -31,19 +27,9 @@ struct ScoreArgs {
 
 
 void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
-  ScoreOptions options;
-  if (a.up != "z" && a.up != "y") throw InputError("--up '" + a.up + "' must be z or y");
-  options.load.up = a.up == "z" ? MeshLoadOptions::Up::kZ : MeshLoadOptions::Up::kY;
-  options.load.unit_to_m = parse_unit(a.unit);
-  if (!std::isfinite(a.north_deg)) throw InputError("--north-deg must be a number");
-  options.load.north_deg = a.north_deg;
-  options.flux.samples = a.samples;
-  if (a.sides != "two" && a.sides != "front") throw InputError("--sides '" + a.sides + "' must be two or front");
-  options.flux.sides = a.sides == "two" ? Sides::kTwo : Sides::kFront;
-  options.receivers = a.receivers;
+  const ScoreOptions options = resolve_score_flags(a.scoring);
   const PlantView view = parse_plant_view(a.view);
-  for (const std::string& p : a.plants)
-    if (!std::filesystem::is_regular_file(p)) throw InputError("plant file '" + p + "' does not exist");
+  require_plant_files(a.plants);
   if (a.render && !a.render->empty() && a.plants.size() > 1)
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
 
@@ -81,15 +67,7 @@ void add_score_command(CLI::App& app, Command& command) {
   sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
   add_sky_flags(*sub, args->sky);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
-  const std::string scoring = "Scoring";
-  sub->add_option("--samples,-m", args->samples, "sample points per triangle: 1 (centroid), 4, 9, 16, …")->group(scoring);
-  sub->add_option("--sides", args->sides, "two (default: both faces receive, reported apart) or front")->group(scoring);
-  sub->add_option("--receivers", args->receivers, "regular expression a leaf name must match to receive (default all)")
-      ->group(scoring);
-  const std::string mesh = "Mesh";
-  sub->add_option("--up", args->up, "the file's up axis: z (default) or y")->group(mesh);
-  sub->add_option("--unit", args->unit, "the file's length unit: m (default), cm or mm")->group(mesh);
-  sub->add_option("--north-deg", args->north_deg, "rotate the scene's north clockwise by this, degrees")->group(mesh);
+  add_score_flags(*sub, args->scoring);
   const std::string picture = "Picture";
   sub->add_option("--render", args->render, "write a false-colour PNG by irradiance (no value: OUT/<stem>.png)")
       ->expected(0, 1)

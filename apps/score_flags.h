@@ -1,0 +1,31 @@
+#pragma once
+/// The mesh and scoring flags that every command scoring a plant shares (`score`,
+/// `compare`): sample points, sides, receivers, and the file's frame.
+#include <skyleaf/score.h>
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace skyleaf::cli {
+
+struct ScoreFlags {
+  int samples = 1;
+  std::string sides = "two";
+  std::string receivers;
+  std::string up = "z";
+  std::string unit = "m";
+  double north_deg = 0.0;
+};
+
+/// Registers the flags on `app` (groups "Scoring" and "Mesh"), bound to `flags`.
+void add_score_flags(CLI::App& app, ScoreFlags& flags);
+
+/// The library's options from the flags. Throws InputError naming a bad flag.
+ScoreOptions resolve_score_flags(const ScoreFlags& flags);
+
+/// Throws InputError if any plant file does not exist.
+void require_plant_files(const std::vector<std::string>& plants);
+
+}  // namespace skyleaf::cli
