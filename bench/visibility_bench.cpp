@@ -17,7 +17,8 @@
 // The default run (N = 10 k) takes well under 2 minutes. Runs with N ≥ 100 k are named
 // large/... and only run when a --benchmark_filter selects them, e.g.
 //   skyleaf_bench --benchmark_filter='large/occlusion/.*/1000000'
-// (about 10 s per benchmark for 1 M leaves on 2 idle cores, ~1 GB of memory).
+// (1 M leaves on 2 idle cores: 40 s for stream/morton, 1–3 min for the other modes and
+// for random order, over 15 min for stream_coherent; a few hundred MB of memory).
 //
 // This file also provides main() for the whole skyleaf_bench suite.
 #include "skyleaf/mesh.h"
@@ -48,7 +49,7 @@ constexpr std::size_t kChunk = 4096;
 constexpr int kDirections = 256;
 /// Origin offset as a fraction of the canopy's bounding radius. Float rounding of a
 /// 7 m scene is ~5e-7 m; 1e-8 × radius still lets a few per cent of rays hit their own
-/// leaf, 1e-7 × radius none (measured with visibility_test's tilted-leaf case).
+/// leaf, 1e-7 × radius none (measured on the tilted-leaf scene of visibility_test).
 constexpr double kOffsetFraction = 1e-6;
 
 /// N random leaves in the slab [0,10] × [0,10] × [0,2] m.
@@ -284,7 +285,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   skyleaf::register_all();
-  // Without an explicit filter, leave out the 100 k and 1 M canopies (minutes, ~1 GB).
+  // Without an explicit filter, leave out the 100 k and 1 M canopies (tens of minutes).
   const std::string filter = benchmark::GetBenchmarkFilter();
   if (filter.empty() || filter == "." || filter == "all") benchmark::SetBenchmarkFilter("-^large/");
   benchmark::RunSpecifiedBenchmarks();
