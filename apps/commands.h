@@ -12,5 +12,7 @@ void add_sky_command(CLI::App& app, Command& command);
 void add_score_command(CLI::App& app, Command& command);
 void add_generate_command(CLI::App& app, Command& command);
 void add_compare_command(CLI::App& app, Command& command);
+void add_batch_command(CLI::App& app, Command& command);
+void add_merge_command(CLI::App& app, Command& command);
 
 }  // namespace skyleaf::cli

@@ -82,19 +82,23 @@ void resolve_sky_flags(const SkyFlags& f, SkyConditions& c, DiscretizeOptions& o
   validate(o);
 }
 
-SkySource sky_from_flags(const std::string& sky_dir, const SkyFlags& flags, const CLI::App& app) {
+SkyRequest sky_request_from_flags(const std::string& sky_dir, const SkyFlags& flags, const CLI::App& app) {
+  SkyRequest r;
   if (sky_dir.empty()) {
-    SkyConditions conditions;
-    DiscretizeOptions discretize;
-    resolve_sky_flags(flags, conditions, discretize);
-    return sky_source(make_sky(conditions, discretize));
+    resolve_sky_flags(flags, r.conditions, r.discretize);
+    return r;
   }
   for (const CLI::Option* o : app.get_options()) {
     const std::string& g = o->get_group();
     if ((g.find("Time") == 0 || g == "Sky" || g == "Lights" || g == "Place") && o->count() > 0)
       throw InputError("--sky reads the lights from a directory; it cannot be combined with " + o->get_name());
   }
-  return read_sky_directory(sky_dir);
+  r.directory = sky_dir;
+  return r;
+}
+
+SkySource sky_from_flags(const std::string& sky_dir, const SkyFlags& flags, const CLI::App& app) {
+  return load_sky(sky_request_from_flags(sky_dir, flags, app));
 }
 
 }  // namespace skyleaf::cli

@@ -46,4 +46,7 @@ void resolve_sky_flags(const SkyFlags& flags, SkyConditions& conditions, Discret
 /// flag of `app` may be, InputError otherwise), else the sky the flags describe.
 SkySource sky_from_flags(const std::string& sky_dir, const SkyFlags& flags, const CLI::App& app);
 
+/// What sky_from_flags would load, checked and resolved but not yet read or computed.
+SkyRequest sky_request_from_flags(const std::string& sky_dir, const SkyFlags& flags, const CLI::App& app);
+
 }  // namespace skyleaf::cli

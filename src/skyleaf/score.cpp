@@ -44,28 +44,64 @@ std::vector<uint8_t> select_receivers(const Mesh& mesh, const std::string& patte
   return receiver;
 }
 
-PlantScore score_plant(const std::string& path, const SkySource& sky, const ScoreOptions& options,
-                       const FluxProgress& progress) {
+PreparedPlant load_plant(const std::string& path, const MeshLoadOptions& options) {
+  PreparedPlant p;
+  p.plant_path = path;
+  const auto t0 = std::chrono::steady_clock::now();
+  p.mesh = load_mesh(path, options, &p.report);
+  p.load_seconds = seconds_since(t0);
+  return p;
+}
+
+void build_scene(PreparedPlant& p) {
+  const auto t0 = std::chrono::steady_clock::now();
+  p.scene = std::make_unique<EmbreeScene>(p.mesh);
+  p.bvh_seconds = seconds_since(t0);
+}
+
+namespace {
+
+// Everything of a PlantScore but the mesh, which the callers copy or move in.
+PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> receiver, const SkySource& sky,
+                              const FluxOptions& flux, const FluxProgress& progress) {
+  SKYLEAF_CHECK_MSG(p.scene, "trace_plant needs build_scene first");
+  SKYLEAF_CHECK(receiver.size() == p.mesh.triangle_count());
   PlantScore s;
-  s.plant_path = path;
-  auto t0 = std::chrono::steady_clock::now();
-  s.mesh = load_mesh(path, options.load, &s.report);
-  s.receiver = select_receivers(s.mesh, options.receivers);
+  s.plant_path = p.plant_path;
+  s.report = p.report;
+  s.receiver = std::move(receiver);
   for (uint8_t r : s.receiver) s.receiver_triangles += r;
-  s.seconds.load = seconds_since(t0);
+  s.seconds.load = p.load_seconds;
+  s.seconds.bvh = p.bvh_seconds;
+  s.visibility = p.scene->name();
 
-  t0 = std::chrono::steady_clock::now();
-  const EmbreeScene scene(s.mesh);
-  s.visibility = scene.name();
-  s.seconds.bvh = seconds_since(t0);
-
-  t0 = std::chrono::steady_clock::now();
-  s.flux = compute_flux(s.mesh, s.receiver, sky.lights, scene, options.flux, progress);
+  auto t0 = std::chrono::steady_clock::now();
+  s.flux = compute_flux(p.mesh, s.receiver, sky.lights, *p.scene, flux, progress);
   s.seconds.trace = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  s.leaves = leaf_fluxes(s.mesh, s.flux, s.receiver);
+  s.leaves = leaf_fluxes(p.mesh, s.flux, s.receiver);
   s.seconds.aggregate = seconds_since(t0);
+  return s;
+}
+
+}  // namespace
+
+PlantScore trace_plant(const PreparedPlant& p, const std::vector<uint8_t>& receiver, const SkySource& sky,
+                       const FluxOptions& flux, const FluxProgress& progress) {
+  PlantScore s = trace_without_mesh(p, receiver, sky, flux, progress);
+  s.mesh = p.mesh;
+  return s;
+}
+
+PlantScore score_plant(const std::string& path, const SkySource& sky, const ScoreOptions& options,
+                       const FluxProgress& progress) {
+  PreparedPlant p = load_plant(path, options.load);
+  // Receivers are checked before the BVH is built, so a bad pattern fails fast.
+  std::vector<uint8_t> receiver = select_receivers(p.mesh, options.receivers);
+  build_scene(p);
+  PlantScore s = trace_without_mesh(p, std::move(receiver), sky, options.flux, progress);
+  s.mesh = std::move(p.mesh);  // the scene holds its own copy of the vertices
   return s;
 }
 

@@ -5,7 +5,9 @@
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/mesh_io.h"
 #include "skyleaf/sky_source.h"
+#include "skyleaf/visibility.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,8 +41,32 @@ struct PlantScore {
 /// invalid pattern or one that matches no leaf (listing a few leaf names).
 std::vector<uint8_t> select_receivers(const Mesh& mesh, const std::string& pattern);
 
-/// Loads and scores one plant under `sky`. Throws InputError for bad input.
+/// Loads and scores one plant under `sky`: load_plant, select_receivers, build_scene,
+/// trace_plant. Throws InputError for bad input.
 PlantScore score_plant(const std::string& path, const SkySource& sky, const ScoreOptions& options,
                        const FluxProgress& progress = {});
+
+/// A plant loaded once and, after build_scene, ready to be traced under any number of
+/// skies and receiver selections (what `skyleaf batch` shares between the rows of one
+/// plant). Nothing in it depends on the sky or on the scoring options.
+struct PreparedPlant {
+  std::string plant_path;
+  Mesh mesh;
+  MeshLoadReport report;
+  std::unique_ptr<EmbreeScene> scene;  ///< null until build_scene
+  double load_seconds = 0.0, bvh_seconds = 0.0;
+};
+
+/// Loads the mesh (load_mesh). Throws InputError for bad input, IoError when unreadable.
+PreparedPlant load_plant(const std::string& path, const MeshLoadOptions& options);
+
+/// Builds the Embree scene of every triangle of `plant`. Throws IoError if Embree fails.
+void build_scene(PreparedPlant& plant);
+
+/// Scores a prepared plant (its scene built) under `sky` with receivers `receiver`
+/// (select_receivers of the same mesh). The result holds a copy of the mesh; the
+/// load and BVH seconds are the plant's own, spent once however many skies share it.
+PlantScore trace_plant(const PreparedPlant& plant, const std::vector<uint8_t>& receiver, const SkySource& sky,
+                       const FluxOptions& flux, const FluxProgress& progress = {});
 
 }  // namespace skyleaf

@@ -50,4 +50,14 @@ SkySource sky_source(const Sky& sky) {
   return s;
 }
 
+SkySource load_sky(const SkyRequest& r) {
+  if (!r.directory.empty()) return read_sky_directory(r.directory);
+  return sky_source(make_sky(r.conditions, r.discretize));
+}
+
+std::string sky_request_key(const SkyRequest& r) {
+  if (!r.directory.empty()) return "dir:" + r.directory;
+  return "inline:" + sky_inputs_json(r.conditions, r.discretize);
+}
+
 }  // namespace skyleaf

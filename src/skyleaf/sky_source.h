@@ -24,4 +24,19 @@ SkySource read_sky_directory(const std::string& dir);
 /// Wraps a computed sky.
 SkySource sky_source(const Sky& sky);
 
+/// What a scoring command asks for before any work: the lights of a `skyleaf sky`
+/// directory, or a sky to compute from resolved (validated) conditions.
+struct SkyRequest {
+  std::string directory;  ///< non-empty: read this directory; the rest is unused
+  SkyConditions conditions;
+  DiscretizeOptions discretize;
+};
+
+/// Reads (read_sky_directory) or computes (make_sky) the requested sky.
+SkySource load_sky(const SkyRequest& request);
+
+/// A text equal for two requests exactly when they ask for the same sky: "dir:" and
+/// the directory as given, or "inline:" and sky_inputs_json of the resolved inputs.
+std::string sky_request_key(const SkyRequest& request);
+
 }  // namespace skyleaf

@@ -20,9 +20,7 @@ const char* timing_name(SunTiming t) {
   return "?";
 }
 
-json inputs(const Sky& sky) {
-  const SkyConditions& c = sky.conditions;
-  const DiscretizeOptions& o = sky.options;
+json inputs(const SkyConditions& c, const DiscretizeOptions& o) {
   json j;
   j["model"] = c.model.name();
   if (c.model.kind == SkyKind::kCie) j["model_description"] = cie_coefficients(c.model.cie_type).description;
@@ -133,7 +131,7 @@ std::string sky_summary_json(const Sky& sky) {
   json j;
   j["program"] = "skyleaf";
   j["version"] = skyleaf_version();
-  j["inputs"] = inputs(sky);
+  j["inputs"] = inputs(sky.conditions, sky.options);
   j["units"] = {
       {"excitance", rel ? "Lz sr (relative to the zenith radiance Lz = 1)" : "W m-2"},
       {"radiance", rel ? "Lz (relative to the zenith radiance)" : "W m-2 sr-1"},
@@ -158,6 +156,10 @@ std::string sky_summary_json(const Sky& sky) {
   const std::string text = j.dump(2);
   SKYLEAF_CHECK_MSG(text.find("null") == std::string::npos, "a non-finite number reached sky.json");
   return text + "\n";
+}
+
+std::string sky_inputs_json(const SkyConditions& conditions, const DiscretizeOptions& options) {
+  return inputs(conditions, options).dump();
 }
 
 }  // namespace skyleaf

@@ -13,4 +13,8 @@ const char* skyleaf_version();
 /// The JSON text of the summary, pretty-printed. Every number in it is finite.
 std::string sky_summary_json(const Sky& sky);
 
+/// The "inputs" object of sky.json on one line: every resolved input of a sky. Two
+/// skies with equal texts are the same sky, so it serves as a canonical key.
+std::string sky_inputs_json(const SkyConditions& conditions, const DiscretizeOptions& options);
+
 }  // namespace skyleaf

@@ -1,0 +1,77 @@
+#include "batch_rows.h"
+
+#include "score_flags.h"
+#include "sky_options.h"
+
+#include <skyleaf/error.h>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+
+namespace skyleaf::cli {
+namespace {
+
+struct RowFlags {
+  std::string sky_dir;
+  SkyFlags sky;
+  ScoreFlags scoring;
+};
+
+// The options of a row, as `skyleaf score` registers them (less the plants, the output
+// and the picture, which the batch decides).
+void add_row_flags(CLI::App& app, RowFlags& f) {
+  app.set_help_flag();
+  app.add_option("--sky", f.sky_dir, "a directory written by 'skyleaf sky'");
+  add_sky_flags(app, f.sky);
+  add_score_flags(app, f.scoring);
+}
+
+}  // namespace
+
+std::vector<std::string> batch_columns() {
+  CLI::App app;
+  RowFlags f;
+  add_row_flags(app, f);
+  std::vector<std::string> columns;
+  for (const CLI::Option* o : app.get_options())
+    for (const std::string& name : o->get_lnames()) columns.push_back(name);
+  return columns;
+}
+
+BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
+  BatchRow row;
+  row.row = r.row;
+  row.id = r.id;
+  const std::string& plant = jobs.cell(r, "plant");
+  row.plant = plant.empty() ? "" : jobs.resolve_path(plant);
+  const std::string where = jobs.path + ":" + std::to_string(r.line) + ": ";
+  if (plant.empty()) {
+    row.error = where + "no plant given (the 'plant' cell is empty)";
+    return row;
+  }
+  std::vector<std::string> args;
+  for (std::size_t c = 0; c < jobs.columns.size(); ++c) {
+    const std::string& name = jobs.columns[c].text;
+    const std::string& cell = r.cells[c].text;
+    if (name == "plant" || name == "id" || cell.empty()) continue;
+    // "--name=value" keeps a negative number a value, and lets a flag say true/false.
+    args.push_back("--" + name + "=" + (name == "sky" ? jobs.resolve_path(cell) : cell));
+  }
+  try {
+    CLI::App app;
+    RowFlags f;
+    add_row_flags(app, f);
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+    row.options = resolve_score_flags(f.scoring);
+    row.sky = sky_request_from_flags(f.sky_dir, f.sky, app);
+  } catch (const CLI::ParseError& e) {
+    row.error = where + e.what();
+  } catch (const InputError& e) {
+    row.error = where + e.what();
+  }
+  return row;
+}
+
+}  // namespace skyleaf::cli

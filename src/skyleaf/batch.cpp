@@ -1,0 +1,351 @@
+#include "skyleaf/batch.h"
+
+#include "skyleaf/atomic_file.h"
+#include "skyleaf/batch_manifest.h"
+#include "skyleaf/error.h"
+#include "skyleaf/merge_tables.h"
+#include "skyleaf/score_output.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <new>
+#include <optional>
+#include <regex>
+
+namespace skyleaf {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// An exclusive lock on OUT/.lock for the run: two runs writing one OUT would delete each
+// other's temporary files and interleave rows. flock is released by the kernel when the
+// process dies, SIGKILL included, so a killed run never leaves OUT locked.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& out_dir) {
+    const std::string path = (fs::path(out_dir) / ".lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw IoError("cannot create '" + path + "': " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("'" + out_dir + "' is in use by another 'skyleaf batch' (" + path +
+                       " is locked); give each run (each shard) its own output folder");
+    }
+  }
+  ~OutputLock() { ::close(fd_); }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Temporary files of atomic_file.h ("<name>.tmp.<pid>.<n>") that killed runs left: with
+// the lock held no other run is writing them.
+void remove_stale_temporaries(const std::string& out_dir) {
+  static const std::regex temporary(R"(.*\.tmp\.[0-9]+\.[0-9]+)");
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(out_dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_regular_file(ec) && std::regex_match(it->path().filename().string(), temporary))
+      stale.push_back(it->path());
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+// Every file digest once per run: a plant shared by many rows is hashed once.
+class DigestCache {
+ public:
+  const FileDigest& operator()(const std::string& path) {
+    auto it = digests_.find(path);
+    if (it == digests_.end()) it = digests_.emplace(path, digest_file(path)).first;
+    return it->second;
+  }
+
+ private:
+  std::map<std::string, FileDigest> digests_;
+};
+
+RowSources row_sources(const BatchRow& row, DigestCache& digests) {
+  if (!fs::is_regular_file(row.plant)) throw InputError("plant file '" + row.plant + "' does not exist");
+  RowSources s;
+  s.inputs.push_back({"plant", row.plant, digests(row.plant)});
+  if (!row.sky.directory.empty()) {
+    for (const char* name : {"lights.csv", "sky.json"}) {
+      const std::string p = (fs::path(row.sky.directory) / name).string();
+      if (fs::is_regular_file(p)) s.inputs.push_back({std::string("sky ") + name, p, digests(p)});
+    }
+  }
+  s.parameters_json = row_parameters_json(row);
+  return s;
+}
+
+// The skies of a run, each computed (or read) once and dropped after its last row.
+class SkyCache {
+ public:
+  void count_use(const SkyRequest& r) { ++uses_[sky_request_key(r)]; }
+  // The sky, or the reason it could not be made (InputError: a bad sky fails its rows).
+  const SkySource* get(const SkyRequest& r, std::string& error) {
+    Entry& e = skies_[sky_request_key(r)];
+    if (!e.sky && e.error.empty()) {
+      try {
+        ++loaded_;
+        e.sky = std::make_unique<SkySource>(load_sky(r));
+      } catch (const InputError& x) {
+        e.error = x.what();
+      }
+    }
+    error = e.error;
+    return e.sky.get();
+  }
+  void release(const SkyRequest& r) {
+    const std::string key = sky_request_key(r);
+    if (--uses_[key] == 0) skies_.erase(key);
+  }
+  std::size_t loaded() const { return loaded_; }
+
+ private:
+  struct Entry {
+    std::unique_ptr<SkySource> sky;
+    std::string error;
+  };
+  std::map<std::string, std::size_t> uses_;
+  std::map<std::string, Entry> skies_;
+  std::size_t loaded_ = 0;
+};
+
+// Rows sharing one plant file read with the same frame options share its scene.
+std::string plant_key(const BatchRow& row) {
+  const MeshLoadOptions& o = row.options.load;
+  return row.plant + '\n' + std::to_string(static_cast<int>(o.up)) + '\n' + nlohmann::json(o.unit_to_m).dump() + '\n' +
+         nlohmann::json(o.north_deg).dump();
+}
+
+// Empties a row's folder: the previous run's files, complete or not, are not this row's.
+void clear_row_directory(const std::string& dir) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (ec) throw IoError("cannot clear '" + dir + "': " + ec.message());
+}
+
+class Runner {
+ public:
+  Runner(const std::vector<BatchRow>& rows, const BatchOptions& options, const BatchObserver& observer)
+      : rows_(rows), options_(options), observer_(observer) {}
+
+  BatchReport run() {
+    const auto t0 = Clock::now();
+    make_directories(options_.out_dir);
+    const OutputLock lock(options_.out_dir);
+    remove_stale_temporaries(options_.out_dir);
+    report_.rows.resize(rows_.size());
+    progress_.rows_total = rows_.size();
+
+    // What is complete already, what fails before any work, what is to do.
+    std::vector<std::size_t> pending;
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      const BatchRow& row = rows_[i];
+      RowOutcome& o = report_.rows[i];
+      o.row = row.row;
+      o.id = row.id;
+      o.plant = row.plant;
+      if (!row.error.empty()) {
+        fail(i, row.error);
+        continue;
+      }
+      try {
+        sources_.emplace(i, made_from_json(row_sources(row, digests_)));
+      } catch (const InputError& e) {
+        fail(i, e.what());
+        continue;
+      } catch (const IoError& e) {
+        fail(i, e.what());
+        continue;
+      }
+      if (row_is_complete(options_.out_dir, row.id, sources_.at(i))) {
+        o.status = RowStatus::kSkipped;
+        ++progress_.rows_skipped;
+      } else {
+        pending.push_back(i);
+      }
+    }
+    progress_.rows_to_score = pending.size();
+    start_ = Clock::now();
+    notify();
+
+    // Group the rows to do by plant, in order of first appearance.
+    std::vector<std::string> plant_order;
+    std::map<std::string, std::vector<std::size_t>> by_plant;
+    for (std::size_t i : pending) {
+      const std::string key = plant_key(rows_[i]);
+      if (!by_plant.count(key)) plant_order.push_back(key);
+      by_plant[key].push_back(i);
+      skies_.count_use(rows_[i].sky);
+    }
+    for (const std::string& key : plant_order) score_plant_rows(by_plant[key]);
+
+    write_tables();
+    report_.skipped = progress_.rows_skipped;
+    report_.skies_loaded = skies_.loaded();
+    report_.seconds = seconds_since(t0);
+    report_.rays = progress_.rays;
+    write_text_atomically((fs::path(options_.out_dir) / "batch.json").string(), batch_json(report_, options_));
+    return report_;
+  }
+
+ private:
+  void notify() {
+    progress_.elapsed_seconds = seconds_since(start_);
+    if (observer_.progress) observer_.progress(progress_);
+  }
+
+  void fail(std::size_t i, const std::string& reason) {
+    RowOutcome& o = report_.rows[i];
+    o.status = RowStatus::kFailed;
+    o.reason = reason;
+    ++report_.failed;
+    ++progress_.rows_failed;
+    // A failed row leaves nothing behind that could pass for its result.
+    remove_manifest_entry(options_.out_dir, o.id);
+    clear_row_directory(row_directory(options_.out_dir, o.id));
+    if (observer_.failure) observer_.failure(o);
+  }
+
+  void score_plant_rows(const std::vector<std::size_t>& rows) {
+    const BatchRow& first = rows_[rows.front()];
+    PreparedPlant plant;
+    std::string error;
+    try {
+      ++report_.plants_prepared;
+      plant = load_plant(first.plant, first.options.load);
+      build_scene(plant);
+    } catch (const InputError& e) {
+      error = e.what();
+    } catch (const IoError& e) {
+      error = e.what();
+    } catch (const std::bad_alloc&) {
+      error = "out of memory loading '" + first.plant + "'";
+    }
+    for (std::size_t i : rows) {
+      if (error.empty()) score_row(i, plant);
+      else fail(i, error);
+      skies_.release(rows_[i].sky);
+      ++progress_.rows_finished_of_to_score;
+      notify();
+    }
+  }
+
+  void score_row(std::size_t i, const PreparedPlant& plant) {
+    const BatchRow& row = rows_[i];
+    std::string error;
+    const SkySource* sky = skies_.get(row.sky, error);
+    if (!sky) return fail(i, error);
+    PlantScore score;
+    try {
+      const std::vector<uint8_t> receiver = select_receivers(plant.mesh, row.options.receivers);
+      const uint64_t rays_before = progress_.rays;
+      const auto t0 = Clock::now();
+      score = trace_plant(plant, receiver, *sky, row.options.flux, [&](std::size_t done, std::size_t total) {
+        progress_.current_row_fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+        notify();
+      });
+      progress_.current_row_fraction = 0.0;
+      progress_.rays = rays_before + score.flux.rays;
+      progress_.trace_seconds += seconds_since(t0);
+    } catch (const InputError& e) {
+      return fail(i, e.what());
+    } catch (const IoError& e) {
+      return fail(i, e.what());
+    } catch (const std::bad_alloc&) {
+      return fail(i, "out of memory scoring '" + row.plant + "'");
+    }
+    write_row(i, score, *sky);
+    report_.rows[i].status = RowStatus::kDone;
+    ++report_.done;
+    ++progress_.rows_done;
+  }
+
+  // The row's outputs, then its manifest entry: the entry is what makes the row complete.
+  void write_row(std::size_t i, const PlantScore& score, const SkySource& sky) {
+    const BatchRow& row = rows_[i];
+    remove_manifest_entry(options_.out_dir, row.id);
+    const std::string dir = row_directory(options_.out_dir, row.id);
+    clear_row_directory(dir);
+    ScoreOutputOptions out;
+    out.out_dir = dir;
+    out.stem = fs::path(row.plant).stem().string();
+    ManifestEntry entry;
+    entry.row = row.row;
+    entry.id = row.id;
+    entry.made_from = sources_.at(i);
+    for (const std::string& path : write_score_outputs(score, sky, row.options, out))
+      entry.outputs.push_back({fs::path(path).filename().string(), digest_file(path)});
+    write_manifest_entry(options_.out_dir, entry);
+  }
+
+  void write_tables() {
+    std::string leaves = batch_leaves_header();
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      const RowOutcome& o = report_.rows[i];
+      if (o.status == RowStatus::kFailed) continue;
+      const std::string stem = fs::path(rows_[i].plant).stem().string();
+      leaves += batch_leaves_lines(o.row, o.id, (fs::path(row_directory(options_.out_dir, o.id)) / (stem + ".leaves.csv")).string());
+    }
+    const fs::path out(options_.out_dir);
+    write_text_atomically((out / "leaves.csv").string(), leaves);
+    write_text_atomically((out / "failures.csv").string(), failures_csv(report_.rows));
+  }
+
+  const std::vector<BatchRow>& rows_;
+  const BatchOptions& options_;
+  const BatchObserver& observer_;
+  BatchReport report_;
+  BatchProgress progress_;
+  Clock::time_point start_ = Clock::now();
+  DigestCache digests_;
+  SkyCache skies_;
+  std::map<std::size_t, std::string> sources_;  // row index → made_from_json
+};
+
+}  // namespace
+
+const char* row_status_name(RowStatus s) {
+  switch (s) {
+    case RowStatus::kSkipped: return "skipped";
+    case RowStatus::kDone: return "done";
+    case RowStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
+std::string row_parameters_json(const BatchRow& row) {
+  const ScoreOptions& o = row.options;
+  nlohmann::ordered_json j;
+  j["sky"] = sky_request_key(row.sky);
+  j["scoring"] = {{"samples", o.flux.samples},
+                  {"sides", o.flux.sides == Sides::kTwo ? "two" : "front"},
+                  {"ray_offset_m", o.flux.ray_offset_m},
+                  {"receivers", o.receivers},
+                  {"up", o.load.up == MeshLoadOptions::Up::kZ ? "z" : "y"},
+                  {"unit_to_m", o.load.unit_to_m},
+                  {"north_deg", o.load.north_deg}};
+  return j.dump();
+}
+
+BatchReport run_batch(const std::vector<BatchRow>& rows, const BatchOptions& options, const BatchObserver& observer) {
+  return Runner(rows, options, observer).run();
+}
+
+}  // namespace skyleaf
