@@ -92,12 +92,14 @@ TEST(BatchKill, SigkillAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
   test::TempDir dir;
   const std::string rosette = test::bundled_plant("rosette.obj");
   std::string jobs = "id,plant,lights,steps,from,to,samples\n";
-  for (int i = 0; i < 12; ++i) {
+  // About 1 s of CPU: 10 rosette rows of p = 64 over a day in 8 steps, every third
+  // with 4 samples per triangle, and one failing row.
+  for (int i = 0; i < 10; ++i) {
     const std::string day = std::to_string(10 + i);
-    jobs += "r" + std::to_string(i) + "," + rosette + ",256,12,2026-06-" + day + "T00:00Z,2026-06-" + day + "T23:59Z," +
+    jobs += "r" + std::to_string(i) + "," + rosette + ",64,8,2026-06-" + day + "T00:00Z,2026-06-" + day + "T23:59Z," +
             (i % 3 == 0 ? "4" : "1") + "\n";
   }
-  jobs += "bad,missing.obj,256,12,,,\n";
+  jobs += "bad,missing.obj,64,8,,,\n";
   test::write_text(dir / "jobs.csv", jobs);
 
   const auto t0 = Clock::now();
@@ -112,7 +114,7 @@ TEST(BatchKill, SigkillAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
   std::vector<double> fractions = {0.0, 0.02, 0.97};
   std::uniform_real_distribution<double> between(0.05, 0.95);
   for (int i = 0; i < 4; ++i) fractions.push_back(between(random));
-  int killed = 0;
+  int killed = 0, resumed = 0;
   for (std::size_t k = 0; k < fractions.size(); ++k) {
     const std::string out = dir / ("killed" + std::to_string(k));
     const std::string when = "kill at " + std::to_string(fractions[k]) + " of the run";
@@ -123,12 +125,15 @@ TEST(BatchKill, SigkillAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
     expect_no_partial_file(out, dir / "reference", when);
     EXPECT_EQ(run_batch(dir / "jobs.csv", out), 2) << when;
     expect_same_outputs(out, dir / "reference", when);
+    const nlohmann::json summary = nlohmann::json::parse(test::read_file(out + "/batch.json"))["summary"];
+    resumed += summary["skipped"].get<int>() > 0 && summary["done"].get<int>() > 0;
   }
   EXPECT_GE(killed, 5) << "most runs must really be killed mid-way";
+  EXPECT_GE(resumed, 1) << "some reruns must resume: skip the rows done before the kill, redo the rest";
 
   // Killed again and again on one output folder, then finished.
   const std::string out = dir / "killed_repeatedly";
-  for (double f : {0.3, 0.1, 0.5, 0.2}) {
+  for (double f : {0.3, 0.1, 0.5}) {
     const pid_t pid = spawn_batch(dir / "jobs.csv", out);
     std::this_thread::sleep_for(std::chrono::duration<double>(f * seconds));
     ::kill(pid, SIGKILL);

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 namespace skyleaf {
@@ -217,6 +221,34 @@ TEST(CliBatch, ShardsMergeIntoTheUnshardedTable) {
   bad = run_cli({"merge", dir / "shard1", dir / "empty", "-o", dir / "m3"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("no batch.json"), std::string::npos) << bad.err;
+}
+
+TEST(CliBatch, TemporariesOfKilledRunsAreRemovedAndOneRunHoldsTheFolder) {
+  test::TempDir dir;
+  test::write_text(dir / "two.obj", kTwoLeaves);
+  test::write_text(dir / "jobs.csv", "plant,lights,steps\ntwo.obj,16,2\n");
+  const std::vector<std::string> cmd = {"batch", dir / "jobs.csv", "-o", dir / "out", "-q"};
+  ASSERT_EQ(run_cli(cmd).code, 0);
+  // What a run killed while writing leaves behind (atomic_file.h names).
+  const std::vector<std::string> stale = {dir / "out/rows/row1/two.ply.tmp.4242.0", dir / "out/manifest/row1.json.tmp.4242.7",
+                                          dir / "out/leaves.csv.tmp.17.3"};
+  for (const std::string& f : stale) test::write_text(f, "partial");
+  test::write_text(dir / "out/rows/row1/keep.tmp", "not ours");
+  const test::CliResult r = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 skipped, 0 done"), std::string::npos) << "the row itself is complete: " << r.err;
+  for (const std::string& f : stale) EXPECT_FALSE(fs::exists(f)) << f;
+  EXPECT_TRUE(fs::exists(dir / "out/rows/row1/keep.tmp")) << "only atomic_file temporaries are removed";
+
+  // A second run on a folder another run holds is refused.
+  const int fd = ::open((dir / "out/.lock").c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const test::CliResult locked = run_cli(cmd);
+  ::close(fd);
+  EXPECT_EQ(locked.code, 2);
+  EXPECT_NE(locked.err.find("in use by another 'skyleaf batch'"), std::string::npos) << locked.err;
+  EXPECT_EQ(run_cli(cmd).code, 0) << "free again once the holder closes it";
 }
 
 }  // namespace

@@ -41,6 +41,14 @@ TEST(CsvReader, QuotesCommasLineBreaksAndCrlf) {
   EXPECT_EQ(r[2].cells[2].column, 8u);
 }
 
+TEST(CsvReader, SkipsAByteOrderMark) {
+  const std::vector<CsvRecord> r = parse_csv("\xEF\xBB\xBFplant,id\r\nx,y\r\n", "t.csv", false);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].cells[0].text, "plant");
+  EXPECT_EQ(r[0].cells[0].column, 1u);
+  EXPECT_EQ(r[1].cells[1].text, "y");
+}
+
 TEST(CsvReader, ErrorsNameLineAndColumn) {
   EXPECT_EQ(error_of([] { parse_csv("a,b\n1,\"open\n", "t.csv", false); }),
             "t.csv:2:3: a quoted cell is never closed (missing \")");

@@ -20,6 +20,7 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& nam
   std::vector<CsvRecord> records;
   std::size_t i = 0, line = 1, line_start = 0;
   const std::size_t n = text.size();
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = line_start = 3;  // a UTF-8 byte order mark (spreadsheets write one)
   auto where = [&](std::size_t l, std::size_t col) { return name + ":" + std::to_string(l) + ":" + std::to_string(col) + ": "; };
   while (i < n) {
     // At the start of a line: skip empty and comment lines.

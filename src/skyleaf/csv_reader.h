@@ -1,8 +1,8 @@
 #pragma once
 /// Reading CSV text (RFC 4180): records of cells separated by commas, cells optionally
 /// quoted ("" inside quotes is one quote, and quotes may hold commas and line breaks),
-/// LF or CRLF line ends. The reader keeps where each cell started so that errors can
-/// name file:line:column.
+/// LF or CRLF line ends, an optional UTF-8 byte order mark. The reader keeps where each
+/// cell started so that errors can name file:line:column.
 #include <cstddef>
 #include <string>
 #include <vector>
