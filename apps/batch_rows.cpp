@@ -4,6 +4,7 @@
 #include "sky_options.h"
 
 #include <skyleaf/error.h>
+#include <skyleaf/plant_render.h>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,8 @@ struct RowFlags {
   std::string sky_dir;
   SkyFlags sky;
   ScoreFlags scoring;
+  bool render = false;
+  std::string view = "az=135,el=30";
 };
 
 // The options of a row, as `skyleaf score` registers them (less the plants, the output
@@ -25,6 +28,9 @@ void add_row_flags(CLI::App& app, RowFlags& f) {
   app.add_option("--sky", f.sky_dir, "a directory written by 'skyleaf sky'");
   add_sky_flags(app, f.sky);
   add_score_flags(app, f.scoring);
+  // A row's picture has one place, OUT/rows/<id>/<stem>.png: `render` is yes or no.
+  app.add_flag("--render", f.render, "also write the false-colour PNG");
+  app.add_option("--view", f.view, "az=DEG,el=DEG, or top, north, south, east, west");
 }
 
 }  // namespace
@@ -66,6 +72,8 @@ BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
     app.parse(args);
     row.options = resolve_score_flags(f.scoring);
     row.sky = sky_request_from_flags(f.sky_dir, f.sky, app);
+    const PlantView view = parse_plant_view(f.view);  // checked with or without a picture, as in score
+    if (f.render) row.render = view;
   } catch (const CLI::ParseError& e) {
     row.error = where + e.what();
   } catch (const InputError& e) {

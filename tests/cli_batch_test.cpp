@@ -83,6 +83,21 @@ TEST(CliBatch, EachRowEqualsSkyleafScoreAlone) {
   EXPECT_EQ(lines, 1u + 16 + 32 + 32 + 2 + 32 + 2 + 16) << "rosette leaves: 16 with leaf.*, 32 organs otherwise";
 }
 
+TEST(CliBatch, RenderColumnWritesThePictureScoreWould) {
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  test::write_text(dir / "jobs.csv", "plant,lights,steps,render,view\n" + rosette + ",16,2,yes,top\n" + rosette +
+                                         ",16,2,no,top\n" + rosette + ",16,2,true,sideways\n");
+  const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"});
+  EXPECT_EQ(b.code, 2) << "row 3's view is bad";
+  EXPECT_NE(test::read_file(dir / "out/failures.csv").find("row3,"), std::string::npos);
+  ASSERT_EQ(run_cli({"score", rosette, "--lights", "16", "--steps", "2", "--render", "--view", "top", "-o", dir / "score", "-q"}).code, 0);
+  EXPECT_EQ(test::read_file(dir / "out/rows/row1/rosette.png"), test::read_file(dir / "score/rosette.png"));
+  EXPECT_EQ(test::read_file(dir / "out/rows/row1/rosette.ply"), test::read_file(dir / "score/rosette.ply"));
+  EXPECT_FALSE(fs::exists(dir / "out/rows/row2/rosette.png"));
+  EXPECT_TRUE(fs::exists(dir / "out/rows/row2/rosette.ply"));
+}
+
 TEST(CliBatch, BadRowsAreRecordedAndTheRestGoesOn) {
   test::TempDir dir;
   test::write_text(dir / "two.obj", kTwoLeaves);

@@ -286,6 +286,10 @@ class Runner {
     ScoreOutputOptions out;
     out.out_dir = dir;
     out.stem = fs::path(row.plant).stem().string();
+    if (row.render) {
+      out.view = *row.render;
+      out.render = (fs::path(dir) / (out.stem + ".png")).string();
+    }
     ManifestEntry entry;
     entry.row = row.row;
     entry.id = row.id;
@@ -341,6 +345,9 @@ std::string row_parameters_json(const BatchRow& row) {
                   {"up", o.load.up == MeshLoadOptions::Up::kZ ? "z" : "y"},
                   {"unit_to_m", o.load.unit_to_m},
                   {"north_deg", o.load.north_deg}};
+  if (row.render)
+    j["render"] = {{"azimuth_deg", row.render->azimuth_deg}, {"elevation_deg", row.render->elevation_deg},
+                   {"width", row.render->width}, {"height", row.render->height}};
   return j.dump();
 }
 

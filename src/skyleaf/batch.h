@@ -4,12 +4,14 @@
 /// once (each distinct sky computed or read once; each plant loaded and its Embree scene
 /// built once for all of its rows), complete rows skipped on a rerun (batch_manifest.h)
 /// and bad rows recorded instead of stopping the run.
+#include "skyleaf/plant_render.h"
 #include "skyleaf/score.h"
 #include "skyleaf/sky_source.h"
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,8 @@ struct BatchRow {
   std::string error;
   SkyRequest sky;
   ScoreOptions options;
+  /// Set: also render OUT/rows/<id>/<stem>.png from this view (`skyleaf score --render`).
+  std::optional<PlantView> render;
 };
 
 enum class RowStatus {
