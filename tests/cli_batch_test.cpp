@@ -225,6 +225,11 @@ TEST(CliBatch, ShardsMergeIntoTheUnshardedTable) {
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_EQ(test::read_file(dir / "merged/leaves.csv"), test::read_file(dir / "all/leaves.csv"));
   EXPECT_EQ(test::read_file(dir / "merged/failures.csv"), test::read_file(dir / "all/failures.csv"));
+  // Merges merge again: (3 ∪ 1) ∪ 2 is the same table.
+  ASSERT_EQ(run_cli({"merge", dir / "shard3", dir / "shard1", "-o", dir / "m13", "-q"}).code, 0);
+  ASSERT_EQ(run_cli({"merge", dir / "m13", dir / "shard2", "-o", dir / "m132", "-q"}).code, 0);
+  EXPECT_EQ(test::read_file(dir / "m132/leaves.csv"), test::read_file(dir / "all/leaves.csv"));
+  EXPECT_EQ(test::read_file(dir / "m132/failures.csv"), test::read_file(dir / "all/failures.csv"));
 
   // The same row made differently is a conflict; a folder without batch.json is no batch.
   test::write_text(dir / "jobs.csv", "plant,lights,steps,receivers\ntwo.obj,64,1,\n");
