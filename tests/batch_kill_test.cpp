@@ -118,17 +118,26 @@ TEST(BatchKill, SigkillAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
   for (std::size_t k = 0; k < fractions.size(); ++k) {
     const std::string out = dir / ("killed" + std::to_string(k));
     const std::string when = "kill at " + std::to_string(fractions[k]) + " of the run";
-    const pid_t pid = spawn_batch(dir / "jobs.csv", out);
-    std::this_thread::sleep_for(std::chrono::duration<double>(fractions[k] * seconds));
-    ::kill(pid, SIGKILL);
-    killed += wait_for(pid) == -SIGKILL;
+    // A run that finished before its kill (the machine got faster) is tried again
+    // sooner, so that the kills land inside runs however the load changes.
+    double delay = fractions[k] * seconds;
+    for (int attempt = 0; attempt < 4; ++attempt, delay /= 2) {
+      fs::remove_all(out);
+      const pid_t pid = spawn_batch(dir / "jobs.csv", out);
+      std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+      ::kill(pid, SIGKILL);
+      if (wait_for(pid) == -SIGKILL) {
+        ++killed;
+        break;
+      }
+    }
     expect_no_partial_file(out, dir / "reference", when);
     EXPECT_EQ(run_batch(dir / "jobs.csv", out), 2) << when;
     expect_same_outputs(out, dir / "reference", when);
     const nlohmann::json summary = nlohmann::json::parse(test::read_file(out + "/batch.json"))["summary"];
     resumed += summary["skipped"].get<int>() > 0 && summary["done"].get<int>() > 0;
   }
-  EXPECT_GE(killed, 5) << "most runs must really be killed mid-way";
+  EXPECT_EQ(killed, static_cast<int>(fractions.size())) << "every run must really be killed mid-way";
   EXPECT_GE(resumed, 1) << "some reruns must resume: skip the rows done before the kill, redo the rest";
 
   // Killed again and again on one output folder, then finished.
