@@ -5,6 +5,8 @@
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/sky.h"
 #include "skyleaf/visibility.h"
+#include "scene_builder.h"
+#include "test_skies.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -15,62 +17,13 @@
 namespace skyleaf {
 namespace {
 
-// Builds meshes in code: each add_* call appends one leaf.
-struct SceneBuilder {
-  Mesh mesh;
-  // A parallelogram leaf corner + u·e1 + v·e2, (u, v) ∈ [0, 1]², split into k × k
-  // quads of two triangles each, front face along e1 × e2.
-  uint32_t add_patch(const Vec3& corner, const Vec3& e1, const Vec3& e2, int k, const std::string& name) {
-    const uint32_t leaf = static_cast<uint32_t>(mesh.leaves.size());
-    mesh.leaves.push_back({name, -1, true});
-    const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
-    const uint32_t row = static_cast<uint32_t>(k + 1);
-    for (int j = 0; j <= k; ++j)
-      for (int i = 0; i <= k; ++i) mesh.positions.push_back(corner + (double(i) / k) * e1 + (double(j) / k) * e2);
-    for (uint32_t j = 0; j < static_cast<uint32_t>(k); ++j)
-      for (uint32_t i = 0; i < static_cast<uint32_t>(k); ++i) {
-        const uint32_t v = base + j * row + i;
-        for (const std::array<uint32_t, 3>& t :
-             {std::array<uint32_t, 3>{v, v + 1, v + row + 1}, std::array<uint32_t, 3>{v, v + row + 1, v + row}}) {
-          mesh.triangles.push_back(t);
-          mesh.triangle_leaf.push_back(leaf);
-          mesh.triangle_source_face.push_back(static_cast<uint32_t>(mesh.triangle_source_face.size()));
-        }
-      }
-    return leaf;
-  }
-  // A horizontal square of side s centred at c, front face up, two triangles.
-  uint32_t add_square(const Vec3& c, double s, const std::string& name) {
-    return add_patch(c - Vec3{0.5 * s, 0.5 * s, 0.0}, {s, 0, 0}, {0, s, 0}, 1, name);
-  }
-  // A square of side s centred at c, tilted by beta about the y axis (its normal leans east).
-  uint32_t add_tilted(const Vec3& c, double s, double beta, const std::string& name) {
-    const Vec3 e1{std::cos(beta) * s, 0.0, -std::sin(beta) * s}, e2{0.0, s, 0.0};
-    return add_patch(c - 0.5 * e1 - 0.5 * e2, e1, e2, 1, name);
-  }
-};
+using test::SceneBuilder;
 
-Sky uniform_relative_sky() {
-  SkyConditions c;
-  c.model = parse_sky_model("uniform");
-  c.relative = true;
-  DiscretizeOptions o;
-  o.lights = 4;  // the reference ignores the faces
-  o.ground = GroundRule::kNone;
-  return make_sky(c, o);
-}
+// The reference ignores the faces: 4 lights suffice.
+Sky uniform_relative_sky() { return test::uniform_relative_sky(4); }
 
 // CIE 12 with the Bird clear-sky sun, Wageningen, 21 June 2026 10:00 UTC.
-Sky clear_summer_sky(int p) {
-  SkyConditions c;
-  c.model = parse_sky_model("cie:12");
-  c.site = {51.97, 5.67, 0.0};
-  c.timing = SunTiming::kInstant;
-  c.at = parse_utc_time("2026-06-21T10:00Z");
-  DiscretizeOptions o;
-  o.lights = p;
-  return make_sky(c, o);
-}
+Sky clear_summer_sky(int p) { return test::sky_of(test::wageningen_at("cie:12", "2026-06-21T10:00Z"), p); }
 
 ReferenceOptions reference_options(int n, ReferenceGround ground) {
   ReferenceOptions o;

@@ -22,8 +22,19 @@ double pressure_pa(const SkyConditions& c) {
   return 100.0 * mbar;
 }
 
-// Fills irradiances and the radiance scale of an instant whose sun is known.
-void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2, bool always_lit) {
+// ∫ φ(θ) cos θ dω of a model whose radiance ignores the sun. It is the same for every
+// instant, so a timeline integrates it once: a 100 000-step span used to repeat the
+// same ~70 k-node quadrature at every step, about 25 s of CPU for the uniform sky
+// (found by tests/stability_sky_test.cpp). Models with an indicatrix still integrate
+// per instant: their integral depends on the sun's zenith.
+double sun_free_horizontal(const SkyModel& model) {
+  if (model.depends_on_sun()) return 0.0;
+  return horizontal_integral([&](const Vec3& d) { return model.gradation(d.z); }, Vec3{0.0, 0.0, 1.0});
+}
+
+// Fills irradiances and the radiance scale of an instant whose sun is known;
+// `sun_free` is sun_free_horizontal(c.model).
+void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2, bool always_lit, double sun_free) {
   const bool day = s.sun_zenith_rad < kHalfPi;
   if (c.relative) {
     if (!day && !always_lit) return;
@@ -54,7 +65,7 @@ void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2,
         },
         sun) / zenith;
   } else {
-    s.relative_horizontal = horizontal_integral([&](const Vec3& d) { return model.gradation(d.z); }, sun) / zenith;
+    s.relative_horizontal = sun_free / zenith;
   }
   SKYLEAF_CHECK_MSG(s.relative_horizontal > 0.0 && std::isfinite(s.relative_horizontal),
                     "relative horizontal integral " << s.relative_horizontal);
@@ -73,13 +84,14 @@ void place_sun(const SkyConditions& c, SkyInstant& s) {
 std::vector<SkyInstant> sky_timeline(const SkyConditions& c) {
   validate(c);
   std::vector<SkyInstant> out;
+  const double sun_free = sun_free_horizontal(c.model);
   switch (c.timing) {
     case SunTiming::kFixed: {
       SkyInstant s;
       s.sun_zenith_rad = c.sun_zenith_rad;
       s.sun_azimuth_rad = std::fmod(std::fmod(c.sun_azimuth_rad, kTwoPi) + kTwoPi, kTwoPi);
       s.sun = direction_from_zenith_azimuth(s.sun_zenith_rad, s.sun_azimuth_rad);
-      light_instant(c, s, 1367.0, /*always_lit=*/true);  // no date: the mean solar constant
+      light_instant(c, s, 1367.0, /*always_lit=*/true, sun_free);  // no date: the mean solar constant
       out.push_back(s);
       break;
     }
@@ -88,7 +100,7 @@ std::vector<SkyInstant> sky_timeline(const SkyConditions& c) {
       s.has_time = true;
       s.time = c.at;
       place_sun(c, s);
-      light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(c.at)), false);
+      light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(c.at)), false, sun_free);
       out.push_back(s);
       break;
     }
@@ -102,7 +114,7 @@ std::vector<SkyInstant> sky_timeline(const SkyConditions& c) {
         s.time.unix_seconds = c.from.unix_seconds + (i + offset) * dt;
         s.weight = 1.0 / c.steps;
         place_sun(c, s);
-        light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(s.time)), false);
+        light_instant(c, s, extraterrestrial_irradiance_w_m2(day_of_year(s.time)), false, sun_free);
       });
       break;
     }
