@@ -42,4 +42,24 @@ struct SceneBuilder {
   }
 };
 
+// Three leaves shading one another, laid out so that under a sun at the zenith every
+// triangle is wholly sunlit or wholly shaded (the shadows' edges fall on triangle
+// edges), as it is from below for the upward ground light: the sun's and the ground's
+// flux are then exact for any sample points, and only the sky's is approximated.
+// At scale 1 (metres): "low", a 0.2 m horizontal square at z = 0 split in 2 × 2 quads;
+// "tilted", a 0.2 m square tilted 60° (normal east and up) over low's east half;
+// "top", a leaf tilted 30° (normal south and up) whose plan is low's north-west quad.
+// 24 triangles. Seen from the zenith: low is lit on its south-west quad only.
+inline Mesh shading_scene(double scale) {
+  SceneBuilder s;
+  const double k = scale;
+  s.add_patch(k * Vec3{-0.1, -0.1, 0.0}, k * Vec3{0.2, 0.0, 0.0}, k * Vec3{0.0, 0.2, 0.0}, 2, "low");
+  const double beta = deg_to_rad(60.0);
+  const Vec3 e1 = k * Vec3{0.2 * std::cos(beta), 0.0, -0.2 * std::sin(beta)}, e2 = k * Vec3{0.0, 0.2, 0.0};
+  s.add_patch(k * Vec3{0.05, 0.0, 0.12} - 0.5 * e1 - 0.5 * e2, e1, e2, 2, "tilted");
+  s.add_patch(k * Vec3{-0.1, 0.0, 0.25}, k * Vec3{0.1, 0.0, 0.0}, k * Vec3{0.0, 0.1, 0.1 * std::tan(deg_to_rad(30.0))},
+              2, "top");
+  return s.mesh;
+}
+
 }  // namespace skyleaf::test

@@ -109,6 +109,47 @@ inline double expect_matches_reference(const std::vector<LeafFlux>& disc, const 
   return worst;
 }
 
+// The reference with the integrator's own ground (one upward light), so that a comparison
+// isolates the sky faces and the sample points (docs/score_accuracy.md).
+inline ReferenceOptions single_light_reference(int samples_per_side) {
+  ReferenceOptions o;
+  o.samples_per_side = samples_per_side;
+  o.ground = ReferenceGround::kSingleLight;  // the ground the integrator uses
+  return o;
+}
+
+// compute_flux's options with m sample points per triangle.
+inline FluxOptions samples(int m) {
+  FluxOptions o;
+  o.samples = m;
+  return o;
+}
+
+// What compare_with_reference computed.
+struct Compared {
+  FluxResult flux;
+  std::vector<LeafFlux> leaves;
+  ReferenceResult reference;
+  double worst = 0.0;  ///< of expect_matches_reference
+};
+
+// Scores `receiver` (empty: all) with m sample points and the reference with N samples
+// per side (the integrator's ground), checks every number is finite and that each leaf's
+// components agree within `tol`.
+inline Compared compare_with_reference(const Mesh& mesh, const std::vector<uint8_t>& receiver, const Sky& sky,
+                                       const VisibilityQuery& visibility, int m, int n, const Tolerance& tol,
+                                       const std::string& what) {
+  Compared c;
+  c.flux = compute_flux(mesh, receiver, sky.lights, visibility, samples(m));
+  expect_finite(c.flux);
+  c.leaves = leaf_fluxes(mesh, c.flux, receiver);
+  expect_finite(c.leaves);
+  c.reference = compute_reference_flux(mesh, receiver, sky, visibility, single_light_reference(n));
+  expect_finite(c.reference);
+  c.worst = expect_matches_reference(c.leaves, c.reference, tol, what);
+  return c;
+}
+
 // A_side · Σ_k E_k max(0, n·d_k) over `lights` of one kind: what eq. 6 gives a side of
 // normal n that sees every light (nothing in the way, no self-shadowing).
 inline double unshaded_flux(const std::vector<Light>& lights, LightKind kind, const Vec3& normal, double area_m2) {

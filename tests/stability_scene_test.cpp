@@ -22,26 +22,9 @@ namespace skyleaf {
 namespace {
 
 using test::SceneBuilder;
-
-// Three leaves shading one another, laid out so that under a sun at the zenith every
-// triangle is wholly sunlit or wholly shaded (the shadows' edges fall on triangle
-// edges), as it is from below for the upward ground light: the sun's and the ground's
-// flux are then exact for any sample points, and only the sky's is approximated.
-// At scale 1 (metres): "low", a 0.2 m horizontal square at z = 0 split in 2 × 2 quads;
-// "tilted", a 0.2 m square tilted 60° (normal east and up) over low's east half;
-// "top", a leaf tilted 30° (normal south and up) whose plan is low's north-west quad.
-// 24 triangles. Seen from the zenith: low is lit on its south-west quad only.
-Mesh shading_scene(double scale) {
-  SceneBuilder s;
-  const double k = scale;
-  s.add_patch(k * Vec3{-0.1, -0.1, 0.0}, k * Vec3{0.2, 0.0, 0.0}, k * Vec3{0.0, 0.2, 0.0}, 2, "low");
-  const double beta = deg_to_rad(60.0);
-  const Vec3 e1 = k * Vec3{0.2 * std::cos(beta), 0.0, -0.2 * std::sin(beta)}, e2 = k * Vec3{0.0, 0.2, 0.0};
-  s.add_patch(k * Vec3{0.05, 0.0, 0.12} - 0.5 * e1 - 0.5 * e2, e1, e2, 2, "tilted");
-  s.add_patch(k * Vec3{-0.1, 0.0, 0.25}, k * Vec3{0.1, 0.0, 0.0}, k * Vec3{0.0, 0.1, 0.1 * std::tan(deg_to_rad(30.0))},
-              2, "top");
-  return s.mesh;
-}
+using test::samples;
+using test::shading_scene;
+using test::single_light_reference;
 
 // Exact flux of shading_scene's leaves under a zenith sun of excitance E: E × sunlit
 // plan area (low 0.01, tilted 0.02, top 0.01 m² at scale 1); and under the upward
@@ -62,17 +45,14 @@ Sky zenith_sun_sky(int p) { return test::sky_of(test::fixed_sun("cie:12", 0.0, 0
 // sun (zenith 54.8°, azimuth 96.4°), so that no ray runs along an axis.
 Sky slanted_sun_sky(int p) { return test::sky_of(test::wageningen_at("cie:12", "2026-06-21T07:30Z"), p); }
 
-ReferenceOptions single_light_reference(int samples_per_side) {
-  ReferenceOptions o;
-  o.samples_per_side = samples_per_side;
-  o.ground = ReferenceGround::kSingleLight;  // the ground the integrator uses
-  return o;
-}
-
-FluxOptions samples(int m) {
-  FluxOptions o;
-  o.samples = m;
-  return o;
+// One line per leaf: the sky component against the reference's, for the log.
+void print_sky_against_reference(const test::Compared& c) {
+  for (std::size_t l = 0; l < c.leaves.size(); ++l) {
+    const LeafFlux& d = c.leaves[l];
+    const LeafReference& r = c.reference.leaves[l];
+    std::printf("  %s: sky %.6e W, reference %.6e ± %.2e W (%+.3f %%); sun %.6e W, ground %.6e W\n", d.name.c_str(),
+                d.flux_sky_w, r.sky_w, r.sky_se_w, 100 * (d.flux_sky_w / r.sky_w - 1), d.flux_sun_w, d.flux_ground_w);
+  }
 }
 
 Mesh translated(Mesh mesh, const Vec3& by) {
@@ -123,25 +103,17 @@ TEST(StabilityScene, FinestSkyAndSamplesMatchTheReference) {
   const Sky sky = zenith_sun_sky(65536);
   test::expect_finite(sky);
   ASSERT_EQ(sky.budget.sun_lights, 1);
-  const EmbreeScene scene(mesh);
-  const FluxResult r = compute_flux(mesh, {}, sky.lights, scene, samples(16));
-  test::expect_finite(r);
-  const std::vector<LeafFlux> disc = leaf_fluxes(mesh, r, {});
-  test::expect_finite(disc);
+  const test::Compared c =
+      test::compare_with_reference(mesh, {}, sky, EmbreeScene(mesh), 16, 16384, {1e-3, 0.0}, "p = 65536, m = 16");
+  const std::vector<LeafFlux>& disc = c.leaves;
   const ExactZenith exact = exact_zenith(1.0, 800.0, sky.budget.ground_excitance);
   for (int l = 0; l < 3; ++l) {
     EXPECT_NEAR(disc[l].flux_sun_w, exact.sun[l], 1e-12 * exact.sun[0]) << disc[l].name;
     EXPECT_NEAR(disc[l].flux_ground_w, exact.ground[l], 1e-12 * exact.ground[0]) << disc[l].name;
   }
-  const ReferenceResult ref = compute_reference_flux(mesh, {}, sky, scene, single_light_reference(16384));
-  test::expect_finite(ref);
-  const double worst = test::expect_matches_reference(disc, ref, {1e-3, 0.0}, "p = 65536, m = 16");
-  for (int l = 0; l < 3; ++l)
-    std::printf("  %s: sky %.6f W, reference %.6f ± %.6f W (%+.3f %%); sun %.6f W exact %.6f\n", disc[l].name.c_str(),
-                disc[l].flux_sky_w, ref.leaves[l].sky_w, ref.leaves[l].sky_se_w,
-                100 * (disc[l].flux_sky_w / ref.leaves[l].sky_w - 1), disc[l].flux_sun_w, exact.sun[l]);
+  print_sky_against_reference(c);
   std::printf("p = 65536, m = 16: %llu rays; worst |Φ − Φ_ref| / allowed %.2f\n",
-              static_cast<unsigned long long>(r.rays), worst);
+              static_cast<unsigned long long>(c.flux.rays), c.worst);
 }
 
 // Largest relative difference between two flux results, triangle by triangle and
@@ -212,16 +184,11 @@ TEST(StabilityScene, MillimetreLeavesFarFromTheOrigin) {
     // does not recentre): the same answer as the integrator, within its error. Sky
     // faces at p = 4096 are 3° across: 2e-3 of the sky flux (docs/stability.md).
     const Mesh far = translated(centred, kFarOffsets[0]);
-    const BruteForceOccluder brute(far);
-    const ReferenceResult ref = compute_reference_flux(far, {}, sky, brute, single_light_reference(16384));
-    test::expect_finite(ref);
-    const FluxResult r = compute_flux(far, {}, sky.lights, brute, samples(16));
-    EXPECT_LT(largest_relative_difference(base, r), 1e-7) << "brute force against Embree, 10 km out";
-    const std::vector<LeafFlux> disc = leaf_fluxes(far, r, {});
-    const double worst = test::expect_matches_reference(disc, ref, {2e-3, 0.0}, "1 mm leaves 10 km out");
-    for (int l = 0; l < 3; ++l)
-      std::printf("  %s: sky %.6e W, reference %.6e ± %.6e W (%+.3f %%)\n", disc[l].name.c_str(), disc[l].flux_sky_w,
-                  ref.leaves[l].sky_w, ref.leaves[l].sky_se_w, 100 * (disc[l].flux_sky_w / ref.leaves[l].sky_w - 1));
+    const test::Compared c = test::compare_with_reference(far, {}, sky, BruteForceOccluder(far), 16, 16384,
+                                                          {2e-3, 0.0}, "1 mm leaves 10 km out");
+    EXPECT_LT(largest_relative_difference(base, c.flux), 1e-7) << "brute force against Embree, 10 km out";
+    print_sky_against_reference(c);
+    const double worst = c.worst;
     std::printf("zenith sun, 10 km out: worst |Φ − Φ_ref| / allowed %.2f\n", worst);
   }
 }
@@ -276,17 +243,10 @@ TEST(StabilityScene, MillimetreLeavesInAPlantFarFromTheOrigin) {
   }
   // The reference for the three 1 mm² leaves, 10 km out, within 4 s.e. + 2e-3 (sky, p = 4096).
   const Mesh far = translated(centred, kFarOffsets[1]);
-  const EmbreeScene scene(far);
-  const Sky fine = zenith_sun_sky(4096);
-  const ReferenceResult ref = compute_reference_flux(far, mm, fine, scene, single_light_reference(16384));
-  test::expect_finite(ref);
-  const std::vector<LeafFlux> disc = leaf_fluxes(far, compute_flux(far, mm, fine.lights, scene, samples(16)), mm);
-  test::expect_finite(disc);
-  const double worst = test::expect_matches_reference(disc, ref, {2e-3, 0.0}, "1 mm leaves in a rosette 10 km up");
-  for (std::size_t l = 0; l < disc.size(); ++l)
-    std::printf("  %s: sky %.6e W, reference %.6e ± %.6e W (%+.3f %%), ground %.3e / %.3e W\n", disc[l].name.c_str(),
-                disc[l].flux_sky_w, ref.leaves[l].sky_w, ref.leaves[l].sky_se_w,
-                100 * (disc[l].flux_sky_w / ref.leaves[l].sky_w - 1), disc[l].flux_ground_w, ref.leaves[l].ground_w);
+  const test::Compared c = test::compare_with_reference(far, mm, zenith_sun_sky(4096), EmbreeScene(far), 16, 16384,
+                                                        {2e-3, 0.0}, "1 mm leaves in a rosette 10 km up");
+  print_sky_against_reference(c);
+  const double worst = c.worst;
   std::printf("rosette 10 km up: worst |Φ − Φ_ref| / allowed %.2f\n", worst);
 }
 
