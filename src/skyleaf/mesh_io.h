@@ -95,12 +95,13 @@ std::vector<std::pair<std::string, std::vector<double>>> read_ply_face_propertie
     const std::string& path);
 
 /// Writes `mesh` as PLY, atomically: binary little endian by default, ASCII on request.
-/// Vertices: x, y, z as float (ENU metres). Faces, one per triangle in mesh order:
+/// Vertices: x, y, z as double (ENU metres; float would round a plant 10 km out to
+/// 1 mm). Faces, one per triangle in mesh order:
 /// `vertex_indices` (uchar count, int indices), `leaf_id` (int, the index into
 /// mesh.leaves; each leaf's name is in a `comment leaf_name <id> <name>` header line),
 /// then each `face_properties` entry as a double property (doubles so that fluxes and
-/// their sums round-trip exactly). ASCII writes floats with 9 and doubles with 17
-/// significant digits, so both round-trip. Each property needs one value per triangle
+/// their sums round-trip exactly). ASCII writes 17 significant digits, so every value
+/// round-trips. Each property needs one value per triangle
 /// and a name without whitespace (checked: std::logic_error). IoError on write failure.
 void write_scored_ply(const std::string& path, const Mesh& mesh,
                       const std::vector<std::pair<std::string, std::vector<double>>>& face_properties,

@@ -62,21 +62,22 @@ void write_scored_ply(const std::string& path, const Mesh& mesh,
   for (std::size_t i = 0; i < mesh.leaves.size(); ++i)
     out += "comment leaf_name " + std::to_string(i) + " " + one_line(mesh.leaves[i].name) + "\n";
   out += "element vertex " + std::to_string(mesh.positions.size()) + "\n";
-  out += "property float x\nproperty float y\nproperty float z\n";
+  // Double, not float: a plant 10 km from the origin (georeferenced plots) would lose its
+  // millimetres in float's 1 mm steps there, and its 1 mm² leaves their area
+  // (tests/stability_cli_test.cpp).
+  out += "property double x\nproperty double y\nproperty double z\n";
   out += "element face " + std::to_string(nt) + "\n";
   out += "property list uchar int vertex_indices\nproperty int leaf_id\n";
   for (const auto& property : face_properties) out += "property double " + property.first + "\n";
   out += "end_header\n";
 
-  out.reserve(out.size() + 12 * mesh.positions.size() + (17 + 8 * face_properties.size()) * nt);
+  out.reserve(out.size() + 24 * mesh.positions.size() + (17 + 8 * face_properties.size()) * nt);
   for (const Vec3& p : mesh.positions) {
-    const float xyz[3] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
     for (int k = 0; k < 3; ++k) {
       if (binary) {
-        put(out, xyz[k]);
+        put(out, p[k]);
       } else {
-        // 9 significant digits round-trip a float exactly.
-        mesh_io::append_number(out, xyz[k], 9);
+        mesh_io::append_number(out, p[k], 17);  // round-trips a double
         out += k < 2 ? ' ' : '\n';
       }
     }
