@@ -256,6 +256,7 @@ TEST(StabilitySky, SunOnAndBelowTheHorizon) {
       EXPECT_EQ(sky.budget.sun_lights, 0) << kind;
       EXPECT_GT(sky.budget.exact_horizontal, 0.0) << kind;
       EXPECT_LT(std::abs(sky.budget.relative_difference), 1e-4) << kind;
+      std::printf("%s: lights against exact horizontal %+.2e\n", kind.c_str(), sky.budget.relative_difference);
       const LeafFlux leaf = score_against_reference(flat, sky, kind + ", horizontal leaf");
       EXPECT_NEAR(leaf.flux_sky_w, sky.budget.lights_horizontal * 0.01, 1e-12 * leaf.flux_sky_w);
       score_against_reference(vertical_leaf(deg_to_rad(90.0)), sky, kind + ", vertical leaf");
