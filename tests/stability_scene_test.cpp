@@ -24,7 +24,6 @@ namespace {
 using test::SceneBuilder;
 using test::samples;
 using test::shading_scene;
-using test::single_light_reference;
 
 // Exact flux of shading_scene's leaves under a zenith sun of excitance E: E × sunlit
 // plan area (low 0.01, tilted 0.02, top 0.01 m² at scale 1); and under the upward
