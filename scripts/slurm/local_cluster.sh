@@ -48,7 +48,7 @@ _local_cluster_pid_from() {
 local_cluster_logs() {
   local f
   for f in "$LOCAL_CLUSTER_DIR"/log/*.log; do
-    [ -f "$f" ] || continue
+    [ -s "$f" ] || continue
     echo "----- $f (last 40 lines)"
     tail -n 40 "$f"
   done
@@ -73,7 +73,7 @@ local_cluster_start() {
   chmod 0400 "$dir/munge/munge.key"
   munged --key-file="$dir/munge/munge.key" --socket="$dir/munge/socket" \
     --pid-file="$dir/munge/munged.pid" --seed-file="$dir/munge/munged.seed" \
-    --log-file="$dir/log/munged.log" >>"$dir/log/munged.log" 2>&1 || true
+    --log-file="$dir/log/munged.log" >>"$dir/log/munged.stderr.log" 2>&1 &&
   pid="$(_local_cluster_pid_from "$dir/munge/munged.pid" 10)" || {
     echo "local_cluster: munged did not start" >&2; local_cluster_logs >&2; return 1; }
   LOCAL_CLUSTER_PIDS+=("$pid:munged")
@@ -124,11 +124,12 @@ CONF
   export SLURM_CONF="$dir/slurm.conf"
 
   # -i: ignore saved state (there is none; a fresh cluster every time).
-  slurmctld -i >>"$dir/log/slurmctld.stderr.log" 2>&1 || true
+  # The daemons fork into the background; a bad configuration fails before that.
+  slurmctld -i >>"$dir/log/slurmctld.stderr.log" 2>&1 &&
   pid="$(_local_cluster_pid_from "$dir/run/slurmctld.pid" 20)" || {
     echo "local_cluster: slurmctld did not start" >&2; local_cluster_logs >&2; return 1; }
   LOCAL_CLUSTER_PIDS+=("$pid:slurmctld")
-  slurmd >>"$dir/log/slurmd.stderr.log" 2>&1 || true
+  slurmd >>"$dir/log/slurmd.stderr.log" 2>&1 &&
   pid="$(_local_cluster_pid_from "$dir/run/slurmd.pid" 20)" || {
     echo "local_cluster: slurmd did not start" >&2; local_cluster_logs >&2; return 1; }
   LOCAL_CLUSTER_PIDS+=("$pid:slurmd")
