@@ -17,10 +17,10 @@
 # ${SKYLEAF_BUILD_DIR:-build}/bin/skyleaf, building it if missing.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${SKYLEAF_BUILD_DIR:-$root/build}"
+build="$(realpath -m "${SKYLEAF_BUILD_DIR:-$root/build}")"
 skyleaf="$build/bin/skyleaf"
 shards=4
-timeout_s=180
+timeout_s=120
 start_s=$SECONDS
 
 say() { echo "slurm_integration_test: $*"; }
@@ -67,7 +67,7 @@ export SKYLEAF="$skyleaf"   # the sbatch scripts run it; sbatch passes the envir
 # --- a temporary folder for everything, cleaned up on every exit ---------------------
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/skyleaf-slurm-test.XXXXXX")"
 chmod 0755 "$tmp"   # munged wants every directory above its socket searchable by all
-# shellcheck source=slurm/local_cluster.sh
+# shellcheck source-path=SCRIPTDIR source=slurm/local_cluster.sh
 source "$root/scripts/slurm/local_cluster.sh"
 cleanup() {
   local status=$?
