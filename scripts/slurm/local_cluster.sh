@@ -121,6 +121,10 @@ SlurmdLogFile=$dir/log/slurmd.log
 NodeName=$host NodeAddr=127.0.0.1 $node State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
+  # Nothing from a surrounding Slurm job or the user's defaults (SBATCH_PARTITION, …) may
+  # leak into this cluster's commands.
+  # shellcheck disable=SC2046  # one word per variable name is the point
+  unset $(compgen -e | grep -E '^(SLURM|SBATCH|SALLOC|SRUN|SQUEUE|SINFO|SCONTROL)_') 2>/dev/null || true
   export SLURM_CONF="$dir/slurm.conf"
 
   # -i: ignore saved state (there is none; a fresh cluster every time).
