@@ -6,8 +6,8 @@
 # an 8-row job as a 4-task array plus the dependent merge with scripts/slurm/submit.sh,
 # and checks that
 #   - every task and the merge completed, and each shard holds exactly its rows;
-#   - the merged leaves.csv equals an unsharded local `skyleaf batch` byte for byte, and
-#     the merged failures equal the local ones (one row names a missing plant);
+#   - the merged leaves.csv and failures.csv equal those of an unsharded local
+#     `skyleaf batch` byte for byte (one row names a missing plant);
 #   - resubmitting the same command after losing one row's outputs redoes that row
 #     only and merges to the same bytes again (the resume path of docs/slurm.md).
 # Installs slurm-wlm and munge with apt-get if they are missing. Prints "SKIPPED: …"
@@ -164,7 +164,7 @@ check_result() {
   done
   cmp "$tmp/local/leaves.csv" "$tmp/slurm/merged/leaves.csv" ||
     fail "merged leaves.csv differs from the unsharded run"
-  cmp <(sort "$tmp/local/failures.csv") <(sort "$tmp/slurm/merged/failures.csv") ||
+  cmp "$tmp/local/failures.csv" "$tmp/slurm/merged/failures.csv" ||
     fail "merged failures.csv differs from the unsharded run"
 }
 

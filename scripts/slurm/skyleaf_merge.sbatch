@@ -23,8 +23,9 @@ skyleaf=${SKYLEAF:-skyleaf}
 
 dirs=()
 for ((k = 1; k <= shards; k++)); do
-  if [ ! -f "$out/shard-$k/leaves.csv" ]; then
-    echo "skyleaf_merge: $out/shard-$k/leaves.csv is missing: shard $k has not finished;" \
+  # batch writes batch.json last, when the shard's run is over.
+  if [ ! -f "$out/shard-$k/batch.json" ]; then
+    echo "skyleaf_merge: $out/shard-$k/batch.json is missing: shard $k has not finished;" \
       "resubmit (see docs/slurm.md)" >&2
     exit 1
   fi
