@@ -115,8 +115,9 @@ good_rows="1 2 3 4 6 7 8"
 
 # The reference: the same job, unsharded, in this process. Exit 2: one row failed.
 status=0
-"$skyleaf" batch "$jobs_csv" -o "$tmp/local" --quiet || status=$?
-[ "$status" -eq 2 ] || fail "local skyleaf batch exited $status, expected 2 (one bad row)"
+"$skyleaf" batch "$jobs_csv" -o "$tmp/local" --quiet 2>"$tmp/local.stderr" || status=$?
+[ "$status" -eq 2 ] ||
+  fail "local skyleaf batch exited $status, expected 2 (one bad row): $(cat "$tmp/local.stderr")"
 
 # The 'row' column (1-based data row) of a batch leaves.csv, distinct, in file order.
 rows_of() {
@@ -176,13 +177,17 @@ say "array of $shards tasks + merge: merged leaves.csv equals the local run" \
 # --- resume: lose one row's outputs, resubmit the same command -------------------------
 lost="$tmp/slurm/shard-3/rows/row3"
 [ -d "$lost" ] || fail "no per-row outputs in $lost"
-kept="$tmp/slurm/shard-2/rows/row2"
-before="$(find "$kept" -type f -printf '%P %s %T@\n' | sort)"
+# Every other row's outputs: name, size, modification time.
+kept_outputs() {
+  find "$tmp/slurm" -path "$lost" -prune -o -path '*/rows/*' -type f -printf '%P %s %T@\n' | sort
+}
+before="$(kept_outputs)"
+[ "$(wc -l <<<"$before")" -ge 6 ] || fail "expected outputs of 6 complete rows, found: $before"
 rm -rf "$lost"
 submit_and_wait
 [ -d "$lost" ] || fail "resubmission did not redo the lost row ($lost)"
-[ "$(find "$kept" -type f -printf '%P %s %T@\n' | sort)" = "$before" ] ||
-  fail "resubmission rewrote $kept, a row that was complete"
+[ "$(kept_outputs)" = "$before" ] ||
+  fail "resubmission rewrote outputs of complete rows: $(diff <(echo "$before") <(kept_outputs))"
 check_result
 say "resubmission redid the lost row only and merged to the same bytes"
 say "PASSED in $((SECONDS - start_s)) s"
