@@ -86,7 +86,7 @@ report() {
     echo "----- $f"
     tail -n 30 "$f"
   done
-  if [ -n "${SLURM_CONF:-}" ]; then
+  if [ ${#LOCAL_CLUSTER_PIDS[@]} -gt 0 ]; then   # our cluster, not one SLURM_CONF named before
     echo "----- squeue"; squeue 2>&1 || true
     for id in ${job_ids:-}; do
       scontrol -o show job "$id" 2>&1 |

@@ -16,13 +16,13 @@ if [ $# -lt 3 ]; then
   exit 2
 fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+[ -f "$1" ] || { echo "submit.sh: no jobs file $1" >&2; exit 2; }
 jobs_csv="$(realpath "$1")" out="$(realpath -m "$2")" shards=$3
 shift 3
 if ! [ "$shards" -ge 1 ] 2>/dev/null; then
   echo "submit.sh: N must be a positive integer, not '$shards'" >&2
   exit 2
 fi
-[ -f "$jobs_csv" ] || { echo "submit.sh: no jobs file $jobs_csv" >&2; exit 2; }
 mkdir -p "$out/logs"
 
 array_id="$(sbatch --parsable --array="1-$shards" --output="$out/logs/batch-%A_%a.out" \
