@@ -9,7 +9,9 @@
 #   - the merged leaves.csv and failures.csv equal those of an unsharded local
 #     `skyleaf batch` byte for byte (one row names a missing plant);
 #   - resubmitting the same command after losing one row's outputs redoes that row
-#     only and merges to the same bytes again (the resume path of docs/slurm.md).
+#     only and merges to the same bytes again (the resume path of docs/slurm.md);
+#   - a bad jobs file fails every task (it is not mistaken for failed rows) and the
+#     merge is cancelled.
 # Installs slurm-wlm and munge with apt-get if they are missing. Prints "SKIPPED: …"
 # and exits 0 only where Slurm cannot run here (not root, no apt, daemons do not start);
 # any wrong result exits 1. Always stops the daemons it started and removes its folder
@@ -134,11 +136,12 @@ mkdir -p "$tmp/cluster"
 local_cluster_start "$tmp/cluster" || skip "the local Slurm cluster did not come up (logs above)"
 say "cluster up after $((SECONDS - start_s)) s ($(sinfo -h -o '%n %c CPUs %m MB'))"
 
-# Submits the job with the shipped script and waits until it has left the queue.
+# Submits JOBS.csv into OUT with the shipped script, waits until both jobs have left the
+# queue, and checks the array tasks' and the merge's final states.
 job_ids=""
 submit_and_wait() {
-  local ids deadline
-  ids="$(bash "$root/scripts/slurm/submit.sh" "$jobs_csv" "$tmp/slurm" "$shards" \
+  local jobs=$1 out=$2 want_tasks=$3 want_merge=$4 ids deadline
+  ids="$(bash "$root/scripts/slurm/submit.sh" "$jobs" "$out" "$shards" \
           --cpus-per-task=1 --mem-per-cpu=200M --time=00:05:00)" || fail "submit.sh failed"
   job_ids="$ids"
   deadline=$((SECONDS + timeout_s))
@@ -148,9 +151,10 @@ submit_and_wait() {
   done
   local array_id=${ids% *} merge_id=${ids#* } states
   states="$(scontrol -o show job "$array_id" | grep -o 'JobState=[A-Z_]*' | sort | uniq -c | xargs)"
-  [ "$states" = "$shards JobState=COMPLETED" ] || fail "array job $array_id: $states"
-  scontrol -o show job "$merge_id" | grep -q 'JobState=COMPLETED' ||
-    fail "merge job $merge_id: $(scontrol -o show job "$merge_id" | grep -o 'JobState=[A-Z_]*')"
+  [ "$states" = "$shards JobState=$want_tasks" ] ||
+    fail "array job $array_id: $states, expected $shards JobState=$want_tasks"
+  states="$(scontrol -o show job "$merge_id" | grep -o 'JobState=[A-Z_]*')"
+  [ "$states" = "JobState=$want_merge" ] || fail "merge job $merge_id: $states, expected $want_merge"
 }
 
 check_result() {
@@ -169,7 +173,7 @@ check_result() {
     fail "merged failures.csv differs from the unsharded run"
 }
 
-submit_and_wait
+submit_and_wait "$jobs_csv" "$tmp/slurm" COMPLETED COMPLETED
 check_result
 say "array of $shards tasks + merge: merged leaves.csv equals the local run" \
   "($(($(wc -l <"$tmp/local/leaves.csv") - 1)) lines), $((SECONDS - start_s)) s so far"
@@ -184,10 +188,18 @@ kept_outputs() {
 before="$(kept_outputs)"
 [ "$(wc -l <<<"$before")" -ge 6 ] || fail "expected outputs of 6 complete rows, found: $before"
 rm -rf "$lost"
-submit_and_wait
+submit_and_wait "$jobs_csv" "$tmp/slurm" COMPLETED COMPLETED
 [ -d "$lost" ] || fail "resubmission did not redo the lost row ($lost)"
 [ "$(kept_outputs)" = "$before" ] ||
   fail "resubmission rewrote outputs of complete rows: $(diff <(echo "$before") <(kept_outputs))"
 check_result
 say "resubmission redid the lost row only and merged to the same bytes"
+
+# --- a bad jobs file fails every task (not "rows failed"), and the merge never runs ---
+sed '1s/lights/lightz/' "$jobs_csv" >"$tmp/job/bad.csv"
+submit_and_wait "$tmp/job/bad.csv" "$tmp/bad" FAILED CANCELLED
+grep -q "unknown column 'lightz'" "$tmp/bad/logs/batch-${job_ids% *}_1.out" ||
+  fail "the failed task's log does not say why"
+[ ! -e "$tmp/bad/merged" ] || fail "a merge was written for a failed job"
+say "a bad jobs file fails all $shards tasks and cancels the merge"
 say "PASSED in $((SECONDS - start_s)) s"
