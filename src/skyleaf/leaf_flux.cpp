@@ -1,7 +1,7 @@
 #include "skyleaf/leaf_flux.h"
 
 #include "skyleaf/error.h"
-#include "skyleaf/morton_order.h"
+#include "skyleaf/flux_receivers.h"
 #include "skyleaf/triangle_samples.h"
 
 #include <tbb/blocked_range.h>
@@ -12,40 +12,6 @@
 #include <string>
 
 namespace skyleaf {
-namespace {
-
-// The receivers in the order rays are cast, with their samples and normals.
-struct Receivers {
-  std::vector<uint32_t> triangle;  // mesh triangle index, Morton-ordered by centroid
-  std::vector<Vec3> normal;        // front-face unit normal
-  std::vector<double> area_m2;
-  std::vector<Vec3> samples;       // m per receiver, contiguous
-};
-
-Receivers gather_receivers(const Mesh& mesh, const std::vector<uint8_t>& receiver, int m) {
-  std::vector<uint32_t> chosen;
-  std::vector<Vec3> centroids;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    if (!receiver.empty() && !receiver[t]) continue;
-    if (!(triangle_area(mesh, t) > 0.0)) continue;  // a degenerate triangle receives nothing
-    chosen.push_back(static_cast<uint32_t>(t));
-    centroids.push_back((mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0);
-  }
-  const std::vector<uint32_t> order = morton_order(centroids);
-  Receivers r;
-  r.triangle.reserve(chosen.size());
-  r.samples.reserve(chosen.size() * static_cast<std::size_t>(m));
-  for (uint32_t i : order) {
-    const std::size_t t = chosen[i];
-    r.triangle.push_back(chosen[i]);
-    r.normal.push_back(triangle_normal(mesh, t));
-    r.area_m2.push_back(triangle_area(mesh, t));
-    append_triangle_samples(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), m, r.samples);
-  }
-  return r;
-}
-
-}  // namespace
 
 FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, const std::vector<Light>& lights,
                         const VisibilityQuery& visibility, const FluxOptions& options, const FluxProgress& progress) {
@@ -54,12 +20,10 @@ FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, 
                      " is not a square number in [1, 1024] (1, 4, 9, 16, 25, …): samples stratify the triangle in k² parts");
   SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
   const int m = options.samples;
-  const Receivers r = gather_receivers(mesh, receiver, m);
-  const Bounds bounds = mesh_bounds(mesh);
-  const double radius = std::max(bounds.radius(), 1e-9);
-  const double offset = options.ray_offset_m >= 0.0 ? options.ray_offset_m : std::max(1e-6 * radius, 1e-12);
-  // Every occluder lies within the bounding sphere, whatever the origin.
-  const double t_far = 2.0 * radius + 4.0 * offset;
+  const FluxReceivers r = gather_flux_receivers(mesh, receiver, m);
+  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m);
+  const double offset = geometry.offset_m;
+  const double t_far = geometry.t_far_m;
 
   FluxResult result;
   result.triangles.assign(mesh.triangle_count(), TriangleFlux{});

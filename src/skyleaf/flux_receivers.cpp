@@ -1,0 +1,43 @@
+#include "skyleaf/flux_receivers.h"
+
+#include "skyleaf/morton_order.h"
+#include "skyleaf/triangle_samples.h"
+
+#include <algorithm>
+
+namespace skyleaf {
+
+FluxReceivers gather_flux_receivers(const Mesh& mesh, const std::vector<uint8_t>& receiver, int m) {
+  std::vector<uint32_t> chosen;
+  std::vector<Vec3> centroids;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    if (!receiver.empty() && !receiver[t]) continue;
+    if (!(triangle_area(mesh, t) > 0.0)) continue;  // a degenerate triangle receives nothing
+    chosen.push_back(static_cast<uint32_t>(t));
+    centroids.push_back((mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0);
+  }
+  const std::vector<uint32_t> order = morton_order(centroids);
+  FluxReceivers r;
+  r.triangle.reserve(chosen.size());
+  r.samples.reserve(chosen.size() * static_cast<std::size_t>(m));
+  for (uint32_t i : order) {
+    const std::size_t t = chosen[i];
+    r.triangle.push_back(chosen[i]);
+    r.normal.push_back(triangle_normal(mesh, t));
+    r.area_m2.push_back(triangle_area(mesh, t));
+    append_triangle_samples(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), m, r.samples);
+  }
+  return r;
+}
+
+ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_m) {
+  const Bounds bounds = mesh_bounds(mesh);
+  const double radius = std::max(bounds.radius(), 1e-9);
+  ShadowRayGeometry g;
+  g.offset_m = requested_offset_m >= 0.0 ? requested_offset_m : std::max(1e-6 * radius, 1e-12);
+  // Every occluder lies within the bounding sphere, whatever the origin.
+  g.t_far_m = 2.0 * radius + 4.0 * g.offset_m;
+  return g;
+}
+
+}  // namespace skyleaf
