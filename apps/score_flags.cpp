@@ -14,6 +14,8 @@ void add_score_flags(CLI::App& app, ScoreFlags& f) {
   app.add_option("--sides", f.sides, "two (default: both faces receive, reported apart) or front")->group(scoring);
   app.add_option("--receivers", f.receivers, "regular expression a leaf's whole name must match to receive (default all)")
       ->group(scoring);
+  app.add_option("--refine", f.refine, "refine the sky per receiver to this relative tolerance, e.g. 0.01 (sky p ≥ 64)")
+      ->group(scoring);
   const std::string mesh = "Mesh";
   app.add_option("--up", f.up, "the file's up axis: z (default) or y")->group(mesh);
   app.add_option("--unit", f.unit, "the file's length unit: m (default), cm or mm")->group(mesh);
@@ -35,6 +37,12 @@ ScoreOptions resolve_score_flags(const ScoreFlags& f) {
   if (f.sides != "two" && f.sides != "front") throw InputError("--sides '" + f.sides + "' must be two or front");
   o.flux.sides = f.sides == "two" ? Sides::kTwo : Sides::kFront;
   o.receivers = f.receivers;
+  if (f.refine) {
+    if (!(std::isfinite(*f.refine) && *f.refine >= 0.0 && *f.refine <= 1.0))
+      throw InputError("--refine " + std::to_string(*f.refine) + " must be a relative tolerance in [0, 1], e.g. 0.01");
+    o.refine = RefineOptions{};
+    o.refine->tolerance = *f.refine;
+  }
   return o;
 }
 

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct ScoreFlags {
   std::string up = "z";
   std::string unit = "m";
   double north_deg = 0.0;
+  std::optional<double> refine;  ///< --refine TOL: the adaptive sky
 };
 
 /// Registers the flags on `app` (groups "Scoring" and "Mesh"), bound to `flags`.

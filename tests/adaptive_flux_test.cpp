@@ -1,7 +1,7 @@
 #include "skyleaf/adaptive_flux.h"
 
 #include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/accuracy_study.h"
+#include "skyleaf/adaptive_study.h"
 #include "skyleaf/error.h"
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/plant_generator.h"
@@ -36,14 +36,8 @@ void add_square_leaf(Mesh& mesh, const Vec3& c, const Vec3& n, double side_m, co
 
 // The skies of the accuracy study (accuracy_study.h): a clear summer morning with
 // the sun, and an overcast sky without one.
-Sky study_sky(std::size_t which, int p) {
-  const AccuracySky spec = default_accuracy_skies().at(which);
-  DiscretizeOptions o = spec.discretize;
-  o.lights = p;
-  return make_sky(spec.conditions, o);
-}
-Sky clear_sky(int p) { return study_sky(0, p); }
-Sky overcast_sky(int p) { return study_sky(1, p); }
+Sky clear_sky(int p) { return make_accuracy_sky(default_accuracy_skies().at(0), p); }
+Sky overcast_sky(int p) { return make_accuracy_sky(default_accuracy_skies().at(1), p); }
 
 // About 600 triangles of small leaves in a 0.5 m box: every leaf shades others.
 Mesh small_canopy(std::size_t triangles = 600) {

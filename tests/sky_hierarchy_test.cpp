@@ -1,6 +1,6 @@
 #include "skyleaf/sky_hierarchy.h"
 
-#include "skyleaf/accuracy_study.h"
+#include "skyleaf/adaptive_study.h"
 #include "skyleaf/error.h"
 #include "skyleaf/hemisphere.h"
 #include "skyleaf/sky.h"
@@ -14,13 +14,7 @@ namespace {
 
 // The skies of the accuracy study (accuracy_study.h): a clear summer morning with
 // the sun, and an overcast sky without one.
-Sky study_sky(std::size_t which, int p) {
-  const AccuracySky spec = default_accuracy_skies().at(which);
-  DiscretizeOptions o = spec.discretize;
-  o.lights = p;
-  return make_sky(spec.conditions, o);
-}
-Sky clear_sky(int p) { return study_sky(0, p); }
+Sky clear_sky(int p) { return make_accuracy_sky(default_accuracy_skies().at(0), p); }
 
 Vec3 random_unit(std::mt19937& gen) {
   std::normal_distribution<double> g;

@@ -1,6 +1,7 @@
 #include "skyleaf/accuracy_study.h"
 
 #include "skyleaf/error.h"
+#include "skyleaf/table_numbers.h"
 #include "skyleaf/triangle_samples.h"
 #include "skyleaf/visibility.h"
 
@@ -42,17 +43,6 @@ std::string percent(double x) {
   return buf;
 }
 
-std::string with_commas(uint64_t n) {
-  std::string s = std::to_string(n);
-  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
-  return s;
-}
-
-std::string fixed(double x, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
 
 int max_samples(const ReferenceResult& r) {
   int n = 0;

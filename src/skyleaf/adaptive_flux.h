@@ -52,7 +52,7 @@ struct RefineOptions {
   int top_faces = 16;
   /// Sibling agreement counts as coherence from this level on (faces of this count and
   /// finer); coarser levels are always walked by brightness alone.
-  int coherent_from_faces = 256;
+  int coherent_from_faces = 1024;
   /// w for a coherent face, in (0, 1].
   double coherent_weight = 0.25;
   /// Floor of Φ_t as a fraction of the triangle's unshadowed sky flux, in [0, 1].

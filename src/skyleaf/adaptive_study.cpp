@@ -1,12 +1,14 @@
 #include "skyleaf/adaptive_study.h"
 
 #include "skyleaf/error.h"
+#include "skyleaf/table_numbers.h"
 #include "skyleaf/hemisphere.h"
 #include "skyleaf/plant_generator_internal.h"
 #include "skyleaf/visibility.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -33,19 +35,22 @@ std::string percent(double x) {
   return buf;
 }
 
-std::string with_commas(uint64_t n) {
-  std::string s = std::to_string(n);
-  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
-  return s;
-}
-
-std::string fixed(double x, int digits) {
+std::string general(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
 }
 
+std::string signed_percent(double x) { return (x < 0 ? "−" : "+") + percent(std::abs(x)); }
+
+
 }  // namespace
+
+Sky make_accuracy_sky(const AccuracySky& spec, int p) {
+  DiscretizeOptions d = spec.discretize;
+  d.lights = p;
+  return make_sky(spec.conditions, d);
+}
 
 std::vector<uint8_t> sample_receiving_leaves(const Mesh& mesh, const std::vector<uint8_t>& receiver,
                                              std::size_t max_leaves, uint64_t seed) {
@@ -98,9 +103,8 @@ AdaptiveStudy run_adaptive_study(const std::string& plant_path, const std::strin
     out.sky = spec;
     ReferenceResult reference;
     if (options.with_reference) {
-      DiscretizeOptions small = spec.discretize;
-      small.lights = 4;  // the reference sees the radiance, the sun and the ground, not the faces
-      const Sky reference_sky = make_sky(spec.conditions, small);
+      // The reference sees the radiance, the sun and the ground, not the faces.
+      const Sky reference_sky = make_accuracy_sky(spec, 4);
       scene.set_mode(OcclusionMode::kSingle);  // one ray per call
       const auto t0 = std::chrono::steady_clock::now();
       reference = compute_reference_flux(mesh, receiver, reference_sky, scene, options.reference);
@@ -119,9 +123,7 @@ AdaptiveStudy run_adaptive_study(const std::string& plant_path, const std::strin
       return leaves;
     };
     // The finest fixed pass first: every other row is compared with it.
-    DiscretizeOptions d = spec.discretize;
-    d.lights = finest;
-    const Sky finest_sky = make_sky(spec.conditions, d);
+    const Sky finest_sky = make_accuracy_sky(spec, finest);
     auto t0 = std::chrono::steady_clock::now();
     const FluxResult finest_flux = compute_flux(mesh, receiver, finest_sky.lights, scene, flux);
     const double finest_seconds = seconds_since(t0);
@@ -133,8 +135,7 @@ AdaptiveStudy run_adaptive_study(const std::string& plant_path, const std::strin
         row.trace_seconds = finest_seconds;
         compare(row, finest_flux, finest_leaves);
       } else {
-        d.lights = p;
-        const Sky sky = make_sky(spec.conditions, d);
+        const Sky sky = make_accuracy_sky(spec, p);
         t0 = std::chrono::steady_clock::now();
         const FluxResult r = compute_flux(mesh, receiver, sky.lights, scene, flux);
         row.trace_seconds = seconds_since(t0);
@@ -180,15 +181,15 @@ std::string format_adaptive_table(const AdaptiveStudy& study) {
     for (const AdaptiveRow& r : s.rows)
       if (r.tolerance < 0 && r.lights == s.rows.back().lights) finest = &r;
     os << "| pass | rays | × fewer than p = " << (finest ? finest->lights : 0)
-       << " | vs p = " << (finest ? finest->lights : 0) << " median | p95 | max | vs reference median | p95 | trace s |\n";
-    os << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+       << " | vs p = " << (finest ? finest->lights : 0) << " median | p95 | max | total | vs reference median | p95 | trace s |\n";
+    os << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const AdaptiveRow& r : s.rows) {
       const std::string pass = r.tolerance < 0 ? "fixed p = " + std::to_string(r.lights)
-                                               : "adaptive, tolerance " + fixed(r.tolerance, 3);
+                                               : "adaptive, tolerance " + general(r.tolerance);
       const double fewer = finest && r.rays > 0 ? static_cast<double>(finest->rays) / static_cast<double>(r.rays) : 0.0;
       os << "| " << pass << " | " << with_commas(r.rays) << " | " << fixed(fewer, fewer < 10 ? 2 : 1) << " | "
          << percent(r.vs_finest.median) << " | " << percent(r.vs_finest.p95) << " | " << percent(r.vs_finest.max)
-         << " | " << (s.has_reference ? percent(r.vs_reference.median) : "—") << " | "
+         << " | " << signed_percent(r.vs_finest.total) << " | " << (s.has_reference ? percent(r.vs_reference.median) : "—") << " | "
          << (s.has_reference ? percent(r.vs_reference.p95) : "—") << " | " << fixed(r.trace_seconds, 2) << " |\n";
     }
   }

@@ -14,6 +14,9 @@
 
 namespace skyleaf {
 
+/// The sky of a study at p lights: spec.conditions with spec.discretize, lights = p.
+Sky make_accuracy_sky(const AccuracySky& spec, int p);
+
 struct AdaptiveStudyOptions {
   std::vector<AccuracySky> skies;                   ///< empty: default_accuracy_skies()
   std::vector<int> lights{16, 64, 256, 1024, 4096};  ///< fixed p; the last is the adaptive sky's p

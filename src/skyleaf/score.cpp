@@ -1,6 +1,7 @@
 #include "skyleaf/score.h"
 
 #include "skyleaf/error.h"
+#include "skyleaf/sky_hierarchy.h"
 #include "skyleaf/visibility.h"
 
 #include <chrono>
@@ -48,6 +49,10 @@ PlantScore score_plant(const std::string& path, const SkySource& sky, const Scor
                        const FluxProgress& progress) {
   PlantScore s;
   s.plant_path = path;
+  const int faces = options.refine ? sky_face_count(sky.lights, sky.summary_json) : 0;
+  if (options.refine && faces < 64)
+    throw InputError("--refine needs a sky of p ≥ 64 faces to refine into (this sky has p = " + std::to_string(faces) + ")");
+  if (options.refine) validate(*options.refine, faces);
   auto t0 = std::chrono::steady_clock::now();
   s.mesh = load_mesh(path, options.load, &s.report);
   s.receiver = select_receivers(s.mesh, options.receivers);
@@ -60,7 +65,9 @@ PlantScore score_plant(const std::string& path, const SkySource& sky, const Scor
   s.seconds.bvh = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  s.flux = compute_flux(s.mesh, s.receiver, sky.lights, scene, options.flux, progress);
+  s.flux = options.refine ? compute_adaptive_flux(s.mesh, s.receiver, sky.lights, faces, scene, options.flux,
+                                                  *options.refine, nullptr, progress)
+                          : compute_flux(s.mesh, s.receiver, sky.lights, scene, options.flux, progress);
   s.seconds.trace = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

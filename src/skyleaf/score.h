@@ -1,11 +1,13 @@
 #pragma once
 /// Scoring one plant: load the mesh, select receivers, build the Embree scene, cast
 /// the shadow rays and sum per leaf. What `skyleaf score` runs for each plant.
+#include "skyleaf/adaptive_flux.h"
 #include "skyleaf/leaf_flux.h"
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/mesh_io.h"
 #include "skyleaf/sky_source.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,9 @@ struct ScoreOptions {
   /// ECMAScript regular expression a leaf's whole name must match to receive; empty:
   /// every leaf. The others still cast shadows.
   std::string receivers;
+  /// Set: the sky is refined per receiver (adaptive_flux.h) instead of traced at its
+  /// fixed p; the sky needs p ≥ 64.
+  std::optional<RefineOptions> refine;
 };
 
 struct PhaseSeconds {

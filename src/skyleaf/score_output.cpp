@@ -80,6 +80,7 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                  {"north_deg", options.load.north_deg},
                  {"ray_offset_m", s.flux.ray_offset_m},
                  {"visibility", s.visibility}};
+  if (options.refine) j["inputs"]["refine_tolerance"] = options.refine->tolerance;
   j["units"] = sky.relative ? json{{"flux", "Lz sr m2 (relative to the zenith radiance Lz = 1)"},
                                    {"irradiance", "Lz sr (relative)"}}
                             : json{{"flux", "W"}, {"irradiance", "W m-2"}, {"energy", "J"}};

@@ -68,6 +68,9 @@ SkyHierarchy build_sky_hierarchy(const std::vector<Light>& lights, int p) {
       for (std::size_t c = 4 * k; c < 4 * k + 4; ++c)
         if (below[c].lights > 0)
           n.cone_rad = std::max(n.cone_rad, safe_acos(glm::dot(n.direction, below[c].direction)) + below[c].cone_rad);
+      const double slack = std::min(kPi, n.cone_rad + 1e-9);
+      n.cone_cos = std::cos(slack);
+      n.cone_sin = std::sin(slack);
     }
   }
   return h;
@@ -78,10 +81,13 @@ CosineRange cosine_range(const SkyNode& node, const Vec3& n) {
     const double c = glm::dot(n, node.direction);
     return {c, c};
   }
-  // 1e-9 rad of slack covers the rounding of the acos of each level.
-  const double angle = safe_acos(glm::dot(n, node.direction));
-  const double spread = node.cone_rad + 1e-9;
-  return {std::cos(std::min(kPi, angle + spread)), std::cos(std::max(0.0, angle - spread))};
+  // With c = cos α (α the angle from the axis to n) and the cone's half-angle β:
+  // max = cos(max(0, α − β)), min = cos(min(π, α + β)), by the angle-sum rule.
+  const double c = std::clamp(glm::dot(n, node.direction), -1.0, 1.0);
+  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+  const double hi = c >= node.cone_cos ? 1.0 : c * node.cone_cos + s * node.cone_sin;
+  const double lo = c <= -node.cone_cos ? -1.0 : c * node.cone_cos - s * node.cone_sin;
+  return {lo, hi};
 }
 
 double unshadowed_irradiance(const SkyHierarchy& h, int level, uint32_t node, const Vec3& n) {

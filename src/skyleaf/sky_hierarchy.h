@@ -38,6 +38,9 @@ struct SkyNode {
   /// Half-angle (radians) of a cone about `direction` holding every fine light direction
   /// below; 0 at the finest level. Conservative (built bottom-up).
   double cone_rad = 0.0;
+  /// cos and sin of cone_rad + 1e-9 (slack for the rounding of each level's acos), so
+  /// cosine_range needs no trigonometry.
+  double cone_cos = 1.0, cone_sin = 0.0;
   int lights = 0;              ///< lit fine lights below
 };
 
