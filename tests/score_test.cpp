@@ -38,7 +38,7 @@ TEST(Score, APreparedPlantTracesLikeScorePlant) {
       o.receivers = receivers;
       o.flux.samples = 4;
       const PlantScore alone = score_plant(dir / "p.obj", sky, o);
-      const PlantScore shared = trace_plant(plant, select_receivers(plant.mesh, receivers), sky, o.flux);
+      const PlantScore shared = trace_plant(plant, select_receivers(plant.mesh, receivers), sky, o);
       ASSERT_EQ(alone.leaves.size(), shared.leaves.size());
       EXPECT_EQ(alone.leaves.size(), receivers.empty() ? 2u : 1u);
       for (std::size_t l = 0; l < alone.leaves.size(); ++l) {

@@ -257,7 +257,7 @@ class Runner {
       const std::vector<uint8_t> receiver = select_receivers(plant.mesh, row.options.receivers);
       const uint64_t rays_before = progress_.rays;
       const auto t0 = Clock::now();
-      score = trace_plant(plant, receiver, *sky, row.options.flux, [&](std::size_t done, std::size_t total) {
+      score = trace_plant(plant, receiver, *sky, row.options, [&](std::size_t done, std::size_t total) {
         progress_.current_row_fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
         notify();
       });
@@ -345,6 +345,11 @@ std::string row_parameters_json(const BatchRow& row) {
                   {"up", o.load.up == MeshLoadOptions::Up::kZ ? "z" : "y"},
                   {"unit_to_m", o.load.unit_to_m},
                   {"north_deg", o.load.north_deg}};
+  // Every option that changes the numbers, so that a changed one redoes the row.
+  if (o.refine)
+    j["scoring"]["refine"] = {{"tolerance", o.refine->tolerance},
+                              {"top_faces", o.refine->top_faces},
+                              {"coherent_from_faces", o.refine->coherent_from_faces}};
   if (row.render)
     j["render"] = {{"azimuth_deg", row.render->azimuth_deg}, {"elevation_deg", row.render->elevation_deg},
                    {"width", row.render->width}, {"height", row.render->height}};

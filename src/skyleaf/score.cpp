@@ -1,6 +1,7 @@
 #include "skyleaf/score.h"
 
 #include "skyleaf/error.h"
+#include "skyleaf/sky_hierarchy.h"
 #include "skyleaf/visibility.h"
 
 #include <chrono>
@@ -61,11 +62,22 @@ void build_scene(PreparedPlant& p) {
 
 namespace {
 
+// The sky's face count p when refining (0 otherwise); InputError if --refine has too few faces.
+int check_refine(const ScoreOptions& options, const SkySource& sky) {
+  if (!options.refine) return 0;
+  const int faces = sky_face_count(sky.lights, sky.summary_json);
+  if (faces < 64)
+    throw InputError("--refine needs a sky of p ≥ 64 faces to refine into (this sky has p = " + std::to_string(faces) + ")");
+  validate(*options.refine, faces);
+  return faces;
+}
+
 // Everything of a PlantScore but the mesh, which the callers copy or move in.
 PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> receiver, const SkySource& sky,
-                              const FluxOptions& flux, const FluxProgress& progress) {
+                              const ScoreOptions& options, const FluxProgress& progress) {
   SKYLEAF_CHECK_MSG(p.scene, "trace_plant needs build_scene first");
   SKYLEAF_CHECK(receiver.size() == p.mesh.triangle_count());
+  const int faces = check_refine(options, sky);
   PlantScore s;
   s.plant_path = p.plant_path;
   s.report = p.report;
@@ -76,7 +88,9 @@ PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> recei
   s.visibility = p.scene->name();
 
   auto t0 = std::chrono::steady_clock::now();
-  s.flux = compute_flux(p.mesh, s.receiver, sky.lights, *p.scene, flux, progress);
+  s.flux = options.refine ? compute_adaptive_flux(p.mesh, s.receiver, sky.lights, faces, *p.scene, options.flux,
+                                                  *options.refine, nullptr, progress)
+                          : compute_flux(p.mesh, s.receiver, sky.lights, *p.scene, options.flux, progress);
   s.seconds.trace = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -88,8 +102,8 @@ PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> recei
 }  // namespace
 
 PlantScore trace_plant(const PreparedPlant& p, const std::vector<uint8_t>& receiver, const SkySource& sky,
-                       const FluxOptions& flux, const FluxProgress& progress) {
-  PlantScore s = trace_without_mesh(p, receiver, sky, flux, progress);
+                       const ScoreOptions& options, const FluxProgress& progress) {
+  PlantScore s = trace_without_mesh(p, receiver, sky, options, progress);
   s.mesh = p.mesh;
   return s;
 }
@@ -99,8 +113,9 @@ PlantScore score_plant(const std::string& path, const SkySource& sky, const Scor
   PreparedPlant p = load_plant(path, options.load);
   // Receivers are checked before the BVH is built, so a bad pattern fails fast.
   std::vector<uint8_t> receiver = select_receivers(p.mesh, options.receivers);
+  check_refine(options, sky);  // before the BVH, like the receivers
   build_scene(p);
-  PlantScore s = trace_without_mesh(p, std::move(receiver), sky, options.flux, progress);
+  PlantScore s = trace_without_mesh(p, std::move(receiver), sky, options, progress);
   s.mesh = std::move(p.mesh);  // the scene holds its own copy of the vertices
   return s;
 }

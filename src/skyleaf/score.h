@@ -1,6 +1,7 @@
 #pragma once
 /// Scoring one plant: load the mesh, select receivers, build the Embree scene, cast
 /// the shadow rays and sum per leaf. What `skyleaf score` runs for each plant.
+#include "skyleaf/adaptive_flux.h"
 #include "skyleaf/leaf_flux.h"
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/mesh_io.h"
@@ -8,6 +9,7 @@
 #include "skyleaf/visibility.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,9 @@ struct ScoreOptions {
   /// ECMAScript regular expression a leaf's whole name must match to receive; empty:
   /// every leaf. The others still cast shadows.
   std::string receivers;
+  /// Set: the sky is refined per receiver (adaptive_flux.h) instead of traced at its
+  /// fixed p; the sky needs p ≥ 64.
+  std::optional<RefineOptions> refine;
 };
 
 struct PhaseSeconds {
@@ -66,7 +71,8 @@ void build_scene(PreparedPlant& plant);
 /// Scores a prepared plant (its scene built) under `sky` with receivers `receiver`
 /// (select_receivers of the same mesh). The result holds a copy of the mesh; the
 /// load and BVH seconds are the plant's own, spent once however many skies share it.
+/// `options.flux` and `options.refine` apply (load and receivers are already done).
 PlantScore trace_plant(const PreparedPlant& plant, const std::vector<uint8_t>& receiver, const SkySource& sky,
-                       const FluxOptions& flux, const FluxProgress& progress = {});
+                       const ScoreOptions& options, const FluxProgress& progress = {});
 
 }  // namespace skyleaf
