@@ -1,6 +1,6 @@
 # Google Benchmark suite, built with -DSKYLEAF_BUILD_BENCHMARKS=ON. Every *_bench.cpp
-# is picked up without editing this list; run build/bench/skyleaf_bench --help.
+# (and every other .cpp here) is picked up without editing this list; run bash bench/run.sh.
 find_package(benchmark REQUIRED)
-file(GLOB SKYLEAF_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+file(GLOB SKYLEAF_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(skyleaf_bench ${SKYLEAF_BENCHES})
-target_link_libraries(skyleaf_bench PRIVATE skyleaf skyleaf_warnings benchmark::benchmark)
+target_link_libraries(skyleaf_bench PRIVATE skyleaf skyleaf_warnings embree benchmark::benchmark)

@@ -4,10 +4,12 @@
 #include "skyleaf/error.h"
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/sky.h"
+#include "skyleaf/triangle_samples.h"
 #include "skyleaf/visibility.h"
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace skyleaf {
@@ -29,6 +31,15 @@ struct SceneBuilder {
     }
     return leaf;
   }
+  // `count` squares of half-side r, random centres in [−1, 1]² × [0, 1], random planes.
+  void add_random_quads(std::mt19937_64& rng, int count, double r) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < count; ++i) {
+      const Vec3 c{u(rng), u(rng), 0.5 * u(rng) + 0.5};
+      const Vec3 a = glm::normalize(Vec3{u(rng), u(rng), u(rng)}), b = glm::normalize(Vec3{u(rng), u(rng), u(rng)});
+      add_quad(c - r * a - r * b, c + r * a - r * b, c + r * a + r * b, c - r * a + r * b, "leaf_" + std::to_string(i));
+    }
+  }
   // A horizontal square of side s centred at c, front face up.
   uint32_t add_square(const Vec3& c, double s, const std::string& name) {
     const double h = 0.5 * s;
@@ -44,6 +55,20 @@ std::vector<Light> uniform_sky(int p) {
   o.lights = p;
   o.ground = GroundRule::kNone;
   return make_sky(c, o).lights;
+}
+
+// A CIE overcast-type sky (cie:12) with a sun 0.6 rad from the zenith, p sky lights.
+Sky sunny_cie_sky(int p, double sun_azimuth_rad) {
+  SkyConditions c;
+  c.model = parse_sky_model("cie:12");
+  c.timing = SunTiming::kFixed;
+  c.sun_zenith_rad = 0.6;
+  c.sun_azimuth_rad = sun_azimuth_rad;
+  c.dhi_w_m2 = 120.0;
+  c.dni_w_m2 = 700.0;
+  DiscretizeOptions o;
+  o.lights = p;
+  return make_sky(c, o);
 }
 
 double lights_horizontal(const std::vector<Light>& lights) { return horizontal_irradiance(lights, LightKind::kSky); }
@@ -153,25 +178,10 @@ TEST(LeafFlux, SymmetricSceneGivesSymmetricLeaves) {
 
 TEST(LeafFlux, EmbreeAgreesWithBruteForceOnRandomScenes) {
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int scene = 0; scene < 3; ++scene) {
     SceneBuilder s;
-    for (int i = 0; i < 150; ++i) {
-      const Vec3 c{u(rng), u(rng), 0.5 * u(rng) + 0.5};
-      const Vec3 a = glm::normalize(Vec3{u(rng), u(rng), u(rng)}), b = glm::normalize(Vec3{u(rng), u(rng), u(rng)});
-      const double r = 0.08;
-      s.add_quad(c - r * a - r * b, c + r * a - r * b, c + r * a + r * b, c - r * a + r * b, "leaf_" + std::to_string(i));
-    }
-    SkyConditions c;
-    c.model = parse_sky_model("cie:12");
-    c.timing = SunTiming::kFixed;
-    c.sun_zenith_rad = 0.6;
-    c.sun_azimuth_rad = 2.0;
-    c.dhi_w_m2 = 120.0;
-    c.dni_w_m2 = 700.0;
-    DiscretizeOptions o;
-    o.lights = 64;
-    const Sky sky = make_sky(c, o);
+    s.add_random_quads(rng, 150, 0.08);
+    const Sky sky = sunny_cie_sky(64, 2.0);
     FluxOptions fo;
     fo.samples = 4;
     const FluxResult brute = compute_flux(s.mesh, {}, sky.lights, BruteForceOccluder(s.mesh), fo);
@@ -199,6 +209,78 @@ TEST(LeafFlux, OneSidedSkipsLightsBehindAndCountsThem) {
   EXPECT_NEAR(two.triangles[0].ground_w, 50.0 * 0.005, 1e-12);
   EXPECT_EQ(one.pairs_skipped, 2u);
   EXPECT_EQ(two.rays, one.rays + 2u);
+}
+
+// The tiled loop must give, bit for bit, what the definition gives: every triangle's
+// sums in light order, one shadow ray per sample. The reference here casts one ray per
+// call in triangle order; the tiled loop runs with tiles of 1, 7 (a ragged tail) and
+// 64 receivers (the floor for 320 receivers), and reports progress in light units.
+TEST(LeafFlux, TiledLoopEqualsOneRayAtATimeBitForBit) {
+  std::mt19937_64 rng(5);
+  SceneBuilder s;
+  s.add_random_quads(rng, 160, 0.1);
+  const std::vector<Light> lights = sunny_cie_sky(16, 0.0).lights;
+  const BruteForceOccluder occ(s.mesh);
+  const int m = 4;
+  const double offset = 1e-5;
+
+  std::vector<TriangleFlux> want(s.mesh.triangle_count());
+  uint64_t want_rays = 0;
+  for (const Light& l : lights) {
+    for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t) {
+      const Vec3 n = triangle_normal(s.mesh, t);
+      const double cosine = glm::dot(n, l.direction);
+      if (cosine == 0.0) continue;
+      std::vector<Vec3> samples;
+      append_triangle_samples(s.mesh.corner(t, 0), s.mesh.corner(t, 1), s.mesh.corner(t, 2), m, samples);
+      int escaped = 0;
+      for (const Vec3& p : samples) {
+        const Vec3 origin = p + (cosine < 0.0 ? -offset : offset) * n;
+        uint8_t hit = 0;
+        occ.occluded(&origin, 1, l.direction, std::numeric_limits<double>::infinity(), &hit);
+        escaped += !hit;
+        ++want_rays;
+      }
+      if (escaped == 0) continue;
+      const double visible = static_cast<double>(escaped) / m;
+      const double flux = l.excitance * visible * std::abs(cosine) * triangle_area(s.mesh, t);
+      TriangleFlux& f = want[t];
+      (cosine < 0.0 ? f.back_w : f.front_w) += flux;
+      if (l.kind == LightKind::kSun) {
+        f.sun_w += flux;
+        f.sun_seen_w_m2 += l.excitance * visible;
+      } else if (l.kind == LightKind::kSky) {
+        f.sky_w += flux;
+      } else {
+        f.ground_w += flux;
+      }
+    }
+  }
+  for (int tile : {1, 7, 100, 2048}) {
+    FluxOptions fo;
+    fo.samples = m;
+    fo.ray_offset_m = offset;
+    fo.chunk_triangles = tile;
+    std::size_t last_done = 0, calls = 0;
+    const FluxResult got = compute_flux(s.mesh, {}, lights, occ, fo, [&](std::size_t done, std::size_t total) {
+      EXPECT_EQ(total, lights.size());
+      EXPECT_GE(done, last_done);
+      last_done = done;
+      ++calls;
+    });
+    EXPECT_EQ(last_done, lights.size());
+    EXPECT_GE(calls, 1u);
+    EXPECT_EQ(got.rays, want_rays) << "tile " << tile;
+    for (std::size_t t = 0; t < want.size(); ++t) {
+      const TriangleFlux &g = got.triangles[t], &w = want[t];
+      ASSERT_EQ(g.front_w, w.front_w) << "tile " << tile << " triangle " << t;
+      ASSERT_EQ(g.back_w, w.back_w) << "tile " << tile << " triangle " << t;
+      ASSERT_EQ(g.sun_w, w.sun_w) << "tile " << tile << " triangle " << t;
+      ASSERT_EQ(g.sky_w, w.sky_w) << "tile " << tile << " triangle " << t;
+      ASSERT_EQ(g.ground_w, w.ground_w) << "tile " << tile << " triangle " << t;
+      ASSERT_EQ(g.sun_seen_w_m2, w.sun_seen_w_m2) << "tile " << tile << " triangle " << t;
+    }
+  }
 }
 
 TEST(LeafFlux, RejectsSampleCountsThatAreNotSquares) {

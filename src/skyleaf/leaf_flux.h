@@ -27,8 +27,12 @@ struct FluxOptions {
   /// < 0: 1e-6 × the scene's bounding radius (float precision of a centred scene
   /// is ~1e-7 of it), so a flat leaf never shadows itself at any scale or distance.
   double ray_offset_m = -1.0;
-  /// Receiver triangles per task of the parallel loop (one light at a time).
-  int chunk_triangles = 2048;
+  /// Receiver triangles per tile at most: a task traces one tile of Morton-adjacent
+  /// receivers through every light (fewer per tile when a thread would get < 8 tiles;
+  /// never fewer than 64, or chunk_triangles if smaller). Results do not depend on it.
+  /// 256 measured fastest (64–256 alike; 2048 about 9 % slower on 100 k triangles:
+  /// bench/run.sh, docs/speed.md).
+  int chunk_triangles = 256;
 };
 
 /// What one triangle receives, W (or Lz·sr·m² in relative mode).
@@ -49,12 +53,17 @@ struct FluxResult {
   double ray_offset_m = 0.0;            ///< the offset used
 };
 
-/// Called after each light with (lights done, lights in all); may be empty.
+/// Called with (lights done, lights in all) as the work advances, in light units (the
+/// share of the work done × lights), last with (lights, lights); may be empty. Called
+/// from worker threads, never two calls at once.
 using FluxProgress = std::function<void(std::size_t, std::size_t)>;
 
 /// Flux of every receiver triangle (receiver[t] != 0; empty = all) under `lights`.
-/// Degenerate (zero-area) triangles receive nothing. Parallel over chunks of
-/// receivers, spatially ordered (Morton) so each batch of rays is coherent.
+/// Degenerate (zero-area) triangles receive nothing. Parallel over tiles of receivers,
+/// spatially ordered (Morton) so each batch of rays is coherent; each tile goes through
+/// all lights in their order, so every triangle's sums run in light order (the result
+/// is the same bit for bit for any tile size and thread count). Memory: O(triangles × m)
+/// for the samples plus one tile's batch per thread, never O(triangles × lights).
 /// Throws InputError for a bad sample count.
 FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, const std::vector<Light>& lights,
                         const VisibilityQuery& visibility, const FluxOptions& options, const FluxProgress& progress = {});

@@ -3,6 +3,7 @@
 #include "skyleaf/atomic_file.h"
 #include "skyleaf/csv_format.h"
 #include "skyleaf/error.h"
+#include "skyleaf/peak_memory.h"
 #include "skyleaf/png_io.h"
 #include "skyleaf/sky_summary.h"
 
@@ -111,6 +112,7 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                   {"aggregate", s.seconds.aggregate},
                   {"write", write_seconds}};
   j["rays_per_second"] = s.seconds.trace > 0.0 ? static_cast<double>(s.flux.rays) / s.seconds.trace : 0.0;
+  j["peak_rss_bytes"] = peak_rss_bytes();  // of the whole process so far
   double total = 0.0, sun = 0.0, skyf = 0.0, ground = 0.0, area = 0.0;
   for (const LeafFlux& l : s.leaves) {
     total += l.flux_w;

@@ -384,6 +384,10 @@ std::size_t EmbreeScene::memory_bytes() const {
   SKYLEAF_CHECK(impl_ != nullptr);
   return impl_->memory_after_build;
 }
+RTCSceneTy* EmbreeScene::embree_scene() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->scene;
+}
 std::size_t EmbreeScene::peak_memory_bytes() const {
   SKYLEAF_CHECK(impl_ != nullptr);
   return static_cast<std::size_t>(std::max<int64_t>(0, impl_->peak_bytes.load()));

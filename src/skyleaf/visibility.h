@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <memory>
 
+struct RTCSceneTy;  // Embree's opaque scene (RTCScene is RTCSceneTy*)
+
 namespace skyleaf {
 
 /// How EmbreeScene hands a batch of rays to Embree. All modes answer the same question
@@ -98,6 +100,10 @@ class EmbreeScene final : public VisibilityQuery {
   std::size_t memory_bytes() const;
   /// Largest byte count the memory monitor saw, including the builder's temporaries.
   std::size_t peak_memory_bytes() const;
+  /// The committed Embree scene (null for a mesh without triangles), owned by this
+  /// object; for benchmarks that call Embree directly on the same BVH. Query origins
+  /// must be shifted by −origin_shift() as occluded() does.
+  RTCSceneTy* embree_scene() const;
 
  private:
   struct Impl;

@@ -1,0 +1,13 @@
+#include "skyleaf/peak_memory.h"
+
+#include <sys/resource.h>
+
+namespace skyleaf {
+
+std::size_t peak_rss_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0 || usage.ru_maxrss < 0) return 0;
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux: KiB
+}
+
+}  // namespace skyleaf
