@@ -40,7 +40,7 @@ def benchmarks(paths):
 
 
 def strip(name):
-    return re.sub(r"^large/", "", name)
+    return re.sub(r"/(iterations:\d+|real_time|repeats:\d+)", "", re.sub(r"^large/", "", name))
 
 
 def main_bench(paths):
@@ -89,6 +89,13 @@ def main_bench(paths):
         out.append(f"### Targets: {name} ({int(reps[0]['triangles'])} triangles, {int(reps[0]['lights'])} lights, "
                    f"{int(reps[0]['rays'])} rays per pass; every pass back to back in each repetition)\n")
         out.append(table(["figure"] + [f"rep {i + 1}" for i in range(len(reps))] + ["median (min–max)"], rows))
+    e2e = [b for b in runs if strip(b["name"]).startswith("end_to_end/")]
+    if e2e:
+        rows = [[strip(b["name"]), b["rays"], b["generate_s"], b["bvh_s"], b["trace_s"], b["aggregate_s"], b["end_to_end_s"],
+                 b["raw_Mrays"], b["rays_over_raw_s"], b["end_to_end_over_rays_over_raw"], b["peak_rss_MB"]] for b in e2e]
+        out.append("### End to end (generate, BVH, compute_flux, leaf table), then raw Embree on the same rays\n")
+        out.append(table(["case", "rays", "generate s", "BVH s", "trace s", "aggregate s", "end to end s",
+                          "raw Mrays/s", "rays ÷ raw s", "end to end ÷ (rays ÷ raw)", "peak RSS MB"], rows))
     return "\n".join(out)
 
 

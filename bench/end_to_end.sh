@@ -5,12 +5,13 @@
 # peak_rss_bytes, one process per run so each peak is its own. Writes
 # OUT/end_to_end.json (one object per run) and OUT/end_to_end.md.
 #   bash bench/end_to_end.sh SKYLEAF_BINARY OUT_DIR
-# SKYLEAF_E2E_RUNS overrides the runs: "triangles:p ..." (default below).
+# SKYLEAF_E2E_RUNS overrides the runs: "triangles:p ..." (default below: peak memory
+# against triangles at small p, and against p at 10 k; add 1000000:256 for the full run).
 set -euo pipefail
 skyleaf="$1"
 out="$2"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-runs="${SKYLEAF_E2E_RUNS:-100000:64 100000:1024 1000000:64 1000000:256 1000000:1024}"
+runs="${SKYLEAF_E2E_RUNS:-10000:64 10000:4096 100000:64 1000000:16}"
 mkdir -p "$out/e2e"
 results="$out/end_to_end.json"
 echo "[" > "$results.tmp"
