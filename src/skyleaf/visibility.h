@@ -15,7 +15,7 @@ namespace skyleaf {
 /// How EmbreeScene hands a batch of rays to Embree. All modes answer the same question
 /// and agree with each other (and with BruteForceOccluder) except on rays through an
 /// exact edge or vertex; they differ only in speed, so benchmarks can compare them.
-/// kStream is the fastest here (2-core AMD EPYC, AVX2; bench/visibility_bench.cpp):
+/// kStream is the fastest here (2-core AMD EPYC, AVX2; bench/rays_bench.cpp, docs/speed.md):
 /// about 1.5× kSingle with Morton-ordered origins. kStreamCoherent is 3× slower than
 /// kStream: its frustum traversal suits camera rays, not origins spread over a plant.
 enum class OcclusionMode {
@@ -39,7 +39,7 @@ const char* occlusion_mode_name(OcclusionMode mode);
 enum class BvhQuality { kLow, kMedium, kHigh };
 
 /// Construction options of EmbreeScene; the defaults are what measured fastest on the
-/// development machine (2-core AMD EPYC, AVX2; see bench/visibility_bench.cpp).
+/// development machine (2-core AMD EPYC, AVX2; see bench/rays_bench.cpp, docs/speed.md).
 struct EmbreeSceneOptions {
   OcclusionMode mode = OcclusionMode::kStream;
   BvhQuality quality = BvhQuality::kMedium;
