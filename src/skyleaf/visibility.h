@@ -8,12 +8,14 @@
 #include <cstddef>
 #include <memory>
 
+struct RTCSceneTy;  // Embree's opaque scene (RTCScene is RTCSceneTy*)
+
 namespace skyleaf {
 
 /// How EmbreeScene hands a batch of rays to Embree. All modes answer the same question
 /// and agree with each other (and with BruteForceOccluder) except on rays through an
 /// exact edge or vertex; they differ only in speed, so benchmarks can compare them.
-/// kStream is the fastest here (2-core AMD EPYC, AVX2; bench/visibility_bench.cpp):
+/// kStream is the fastest here (2-core AMD EPYC, AVX2; bench/rays_bench.cpp, docs/speed.md):
 /// about 1.5× kSingle with Morton-ordered origins. kStreamCoherent is 3× slower than
 /// kStream: its frustum traversal suits camera rays, not origins spread over a plant.
 enum class OcclusionMode {
@@ -37,7 +39,7 @@ const char* occlusion_mode_name(OcclusionMode mode);
 enum class BvhQuality { kLow, kMedium, kHigh };
 
 /// Construction options of EmbreeScene; the defaults are what measured fastest on the
-/// development machine (2-core AMD EPYC, AVX2; see bench/visibility_bench.cpp).
+/// development machine (2-core AMD EPYC, AVX2; see bench/rays_bench.cpp, docs/speed.md).
 struct EmbreeSceneOptions {
   OcclusionMode mode = OcclusionMode::kStream;
   BvhQuality quality = BvhQuality::kMedium;
@@ -98,6 +100,10 @@ class EmbreeScene final : public VisibilityQuery {
   std::size_t memory_bytes() const;
   /// Largest byte count the memory monitor saw, including the builder's temporaries.
   std::size_t peak_memory_bytes() const;
+  /// The committed Embree scene (null for a mesh without triangles), owned by this
+  /// object; for benchmarks that call Embree directly on the same BVH. Query origins
+  /// must be shifted by −origin_shift() as occluded() does.
+  RTCSceneTy* embree_scene() const;
 
  private:
   struct Impl;
