@@ -19,6 +19,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_score_command(app, command);
   add_generate_command(app, command);
   add_compare_command(app, command);
+  add_study_command(app, command);
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

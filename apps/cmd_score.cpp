@@ -23,17 +23,47 @@ struct ScoreArgs {
   std::optional<std::string> render;
   std::string view = "az=135,el=30";
   bool quiet = false;
+  std::optional<double> tolerance_pct;
 };
 
+// --tolerance: the error model picks p, m and n (the flags it sets may not be given).
+void apply_tolerance(ScoreArgs& a, const CLI::App& app, ScoreOptions& options) {
+  if (!a.tolerance_pct) return;
+  if (!a.sky_dir.empty())
+    throw InputError("--tolerance picks the sky's lights and steps itself: give the sky flags, not --sky DIR");
+  for (const char* flag : {"--lights", "--steps", "--samples"})
+    if (app.count(flag) > 0)
+      throw InputError(std::string("--tolerance picks ") + flag + " itself: give one or the other");
+  SkyConditions conditions;
+  DiscretizeOptions discretize;
+  resolve_sky_flags(a.sky, conditions, discretize);
+  const DiscretizationChoice c =
+      choose_discretization(fitted_error_model(), sky_share(conditions, discretize), *a.tolerance_pct / 100.0);
+  a.sky.discretize.lights = c.lights;
+  if (c.steps > 0) a.sky.steps = c.steps;
+  a.scoring.samples = c.samples;
+  options.flux.samples = c.samples;
+  options.choice = c;
+}
 
-void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
-  const ScoreOptions options = resolve_score_flags(a.scoring);
+
+void run_score(ScoreArgs a, const CLI::App& app, std::ostream& out, std::ostream& err) {
+  ScoreOptions options = resolve_score_flags(a.scoring);
+  apply_tolerance(a, app, options);
   const PlantView view = parse_plant_view(a.view);
   require_plant_files(a.plants);
   if (a.render && !a.render->empty() && a.plants.size() > 1)
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
 
   const SkySource sky = sky_from_flags(a.sky_dir, a.sky, app);
+  if (options.choice && !a.quiet) {
+    const DiscretizationChoice& c = *options.choice;
+    out << "skyleaf score: --tolerance " << 100.0 * c.tolerance << " % (p95 per-leaf, discretization): p = " << c.lights
+        << ", m = " << c.samples;
+    if (c.steps > 0) out << ", n = " << c.steps;
+    out << "; estimated median " << 100.0 * c.estimate.median << " %, p95 " << 100.0 * c.estimate.p95 << " %"
+        << (c.met ? "" : " (the finest choice; the tolerance is not met)") << "\n";
+  }
 
   for (const std::string& plant : a.plants) {
     Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());
@@ -73,6 +103,9 @@ void add_score_command(CLI::App& app, Command& command) {
       ->expected(0, 1)
       ->group(picture);
   sub->add_option("--view", args->view, "az=DEG,el=DEG, or top, north, south, east, west")->group(picture);
+  sub->add_option("--tolerance", args->tolerance_pct,
+                  "pick p, m and n for this 95th-percentile per-leaf error, percent (docs/speed_accuracy.md)")
+      ->group("Scoring");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   sub->callback([args, sub, &command] {
     command.action = [args, sub](std::ostream& out, std::ostream& err) { run_score(*args, *sub, out, err); };

@@ -12,5 +12,6 @@ void add_sky_command(CLI::App& app, Command& command);
 void add_score_command(CLI::App& app, Command& command);
 void add_generate_command(CLI::App& app, Command& command);
 void add_compare_command(CLI::App& app, Command& command);
+void add_study_command(CLI::App& app, Command& command);
 
 }  // namespace skyleaf::cli

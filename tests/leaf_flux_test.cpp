@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace skyleaf {
@@ -207,6 +208,73 @@ TEST(LeafFlux, RejectsSampleCountsThatAreNotSquares) {
   FluxOptions o;
   o.samples = 3;
   EXPECT_THROW(compute_flux(s.mesh, {}, uniform_sky(16), BruteForceOccluder(s.mesh), o), InputError);
+}
+
+// "No ray that cannot change the answer" (issue #5): every skipped ray is counted.
+TEST(RayCulling, LightsThatCarryNothingCastNoRays) {
+  SceneBuilder s;
+  s.add_square({0, 0, 0}, 0.1, "leaf");
+  std::vector<Light> lights = uniform_sky(16);
+  const FluxResult base = compute_flux(s.mesh, {}, lights, BruteForceOccluder(s.mesh), {});
+  for (Light l : uniform_sky(16)) {
+    l.excitance = 0.0;  // as a lights file may hold: night faces, a dark sector
+    lights.push_back(l);
+  }
+  const FluxResult more = compute_flux(s.mesh, {}, lights, BruteForceOccluder(s.mesh), {});
+  EXPECT_EQ(more.rays, base.rays);
+  EXPECT_EQ(more.triangles[0].total_w(), base.triangles[0].total_w());
+}
+
+TEST(RayCulling, NoGroundLightWithoutAlbedoAndNoSunLightAtNight) {
+  SkyConditions c;
+  c.model = parse_sky_model("cie:12");
+  c.timing = SunTiming::kInstant;
+  c.at = parse_utc_time("2026-06-21T10:00Z");
+  DiscretizeOptions o;
+  o.lights = 64;
+  o.albedo = 0.0;
+  const auto count = [](const std::vector<Light>& lights, LightKind kind) {
+    return std::count_if(lights.begin(), lights.end(), [&](const Light& l) { return l.kind == kind; });
+  };
+  const Sky day = make_sky(c, o);
+  EXPECT_EQ(count(day.lights, LightKind::kGround), 0);
+  EXPECT_EQ(count(day.lights, LightKind::kSun), 1);
+  o.albedo = 0.2;
+  EXPECT_EQ(count(make_sky(c, o).lights, LightKind::kGround), 1);
+  c.at = parse_utc_time("2026-06-21T23:30Z");  // the sun is down at 52° N
+  const Sky night = make_sky(c, o);
+  EXPECT_TRUE(night.lights.empty()) << night.lights.size() << " lights at night";
+}
+
+TEST(RayCulling, OneSidedReceiversFacingUpCastNoGroundRays) {
+  // Every receiver faces up: the ground light (from below) cannot reach a front face,
+  // so not one ray goes to it; each sky light above casts m rays per triangle.
+  SceneBuilder s;
+  s.add_square({0, 0, 0}, 0.1, "a");
+  s.add_square({0.3, 0, 0.2}, 0.1, "b");
+  std::vector<Light> lights = uniform_sky(64);
+  lights.push_back({1000, LightKind::kGround, {0, 0, -1}, 40.0, kTwoPi});
+  FluxOptions front;
+  front.sides = Sides::kFront;
+  front.samples = 4;
+  const FluxResult r = compute_flux(s.mesh, {}, lights, BruteForceOccluder(s.mesh), front);
+  std::size_t above = 0;
+  for (const Light& l : lights) above += l.direction.z > 0.0;
+  EXPECT_EQ(r.rays, 4u * 4u * above);
+  EXPECT_EQ(r.pairs_skipped, 4u * (lights.size() - above));
+  for (const TriangleFlux& t : r.triangles) EXPECT_EQ(t.ground_w, 0.0);
+}
+
+TEST(RayCulling, NonReceiversAndZeroAreaTrianglesCastNoRays) {
+  SceneBuilder s;
+  s.add_square({0, 0, 0}, 0.1, "receiver");
+  s.add_square({0, 0, 0.5}, 0.1, "shade");
+  s.add_quad({1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}, "point");  // zero area
+  const std::vector<Light> lights = uniform_sky(16);
+  const std::vector<uint8_t> receiver{1, 1, 0, 0, 1, 1};
+  const FluxResult r = compute_flux(s.mesh, receiver, lights, BruteForceOccluder(s.mesh), {});
+  EXPECT_EQ(r.rays, 2u * lights.size());  // two triangles, each light on one side
+  for (std::size_t t = 2; t < 6; ++t) EXPECT_EQ(r.triangles[t].total_w(), 0.0) << t;
 }
 
 }  // namespace

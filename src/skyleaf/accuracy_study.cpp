@@ -54,7 +54,9 @@ std::string fixed(double x, int digits) {
   return buf;
 }
 
-int max_samples(const ReferenceResult& r) {
+}  // namespace
+
+static int max_samples(const ReferenceResult& r) {
   int n = 0;
   for (const TriangleReference& t : r.triangles) n = std::max(n, t.samples_per_side);
   return n;
@@ -75,7 +77,6 @@ ReferenceResult timed_reference(const Mesh& mesh, const std::vector<uint8_t>& re
   return r;
 }
 
-}  // namespace
 
 std::vector<AccuracySky> default_accuracy_skies() {
   std::vector<AccuracySky> skies;

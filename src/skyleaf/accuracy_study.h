@@ -7,6 +7,7 @@
 #include "skyleaf/reference_flux.h"
 #include "skyleaf/score.h"
 #include "skyleaf/sky.h"
+#include "skyleaf/visibility.h"
 
 #include <cstdint>
 #include <string>
@@ -44,6 +45,12 @@ struct AccuracyStudyOptions {
   /// to show what the single ground light itself costs.
   bool isotropic_ground_row = true;
 };
+
+/// compute_reference_flux on Embree's single-ray path (each sample has its own
+/// direction), timed: `seconds` gets the wall time, `most` the largest samples per
+/// triangle side; the per-triangle rows are dropped to save memory (leaves kept).
+ReferenceResult timed_reference(const Mesh& mesh, const std::vector<uint8_t>& receiver, const Sky& sky,
+                                EmbreeScene& scene, const ReferenceOptions& options, double& seconds, int& most);
 
 /// Per-leaf relative errors |Φ − Φ_ref| / Φ_ref of one scoring against a reference.
 struct LeafErrorStats {

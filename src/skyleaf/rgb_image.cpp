@@ -269,4 +269,20 @@ int text_height(int scale) { return bitmap_font::kRows * scale; }
 
 int text_line_height(int scale) { return (bitmap_font::kRows + 2) * scale; }
 
+RgbImage join_horizontally(const std::vector<RgbImage>& images) {
+  int width = 0, height = 0;
+  for (const RgbImage& im : images) {
+    width += im.width;
+    height = std::max(height, im.height);
+  }
+  RgbImage out = make_rgb_image(width, height);
+  int x0 = 0;
+  for (const RgbImage& im : images) {
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x) out.set(x0 + x, y, im.get(x, y));
+    x0 += im.width;
+  }
+  return out;
+}
+
 }  // namespace skyleaf

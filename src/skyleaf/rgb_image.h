@@ -105,4 +105,8 @@ int text_height(int scale = 1);
 /// Distance in pixels between the tops of consecutive lines: 11·scale.
 int text_line_height(int scale = 1);
 
+/// The images side by side, left to right, tops aligned, on a white background as
+/// tall as the tallest: several charts in one picture.
+RgbImage join_horizontally(const std::vector<RgbImage>& images);
+
 }  // namespace skyleaf

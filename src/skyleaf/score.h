@@ -1,11 +1,13 @@
 #pragma once
 /// Scoring one plant: load the mesh, select receivers, build the Embree scene, cast
 /// the shadow rays and sum per leaf. What `skyleaf score` runs for each plant.
+#include "skyleaf/error_model.h"
 #include "skyleaf/leaf_flux.h"
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/mesh_io.h"
 #include "skyleaf/sky_source.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,8 @@ struct ScoreOptions {
   /// ECMAScript regular expression a leaf's whole name must match to receive; empty:
   /// every leaf. The others still cast shadows.
   std::string receivers;
+  /// The (p, m, n) `--tolerance` chose (error_model.h), reported in the summary.
+  std::optional<DiscretizationChoice> choice;
 };
 
 struct PhaseSeconds {

@@ -104,6 +104,19 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                  {"lights", {{"sky", lights[0]}, {"sun", lights[1]}, {"ground", lights[2]}}},
                  {"rays", s.flux.rays},
                  {"pairs_facing_away", s.flux.pairs_skipped}};
+  if (options.choice) {
+    const DiscretizationChoice& c = *options.choice;
+    j["tolerance"] = {{"p95_per_leaf", c.tolerance},
+                      {"met", c.met},
+                      {"lights", c.lights},
+                      {"samples", c.samples},
+                      {"steps", c.steps},
+                      {"estimated_median", c.estimate.median},
+                      {"estimated_p95", c.estimate.p95},
+                      {"diffuse_fraction", c.share.diffuse_fraction},
+                      {"rays_per_triangle_model", c.rays_per_triangle},
+                      {"model", "docs/speed_accuracy.md#error-model (discretization only; the ground light is not in it)"}};
+  }
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   j["seconds"] = {{"load", s.seconds.load},
                   {"bvh", s.seconds.bvh},

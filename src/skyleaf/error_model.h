@@ -1,0 +1,73 @@
+#pragma once
+/// The error model behind `skyleaf score --tolerance` (docs/speed_accuracy.md, "Error
+/// model"): the per-leaf relative error of the discretization as a function of the
+/// sky lights p, the sample points m and the time steps n, fitted to the studies of
+/// scripts/speed_accuracy.sh (three plants, a clear day and an overcast sky), and its
+/// inverse: the cheapest (p, m, n) whose estimated error meets a tolerance.
+///
+/// Form, for q the median or the 95th percentile over leaves:
+///   e_q(p, m, n) = f_d · a_q · (p / 16)^(−α_q) · (1 + c_q / √m)   (diffuse sky)
+///                + f_s · b_q · (n / 100)^(−β_q)                    (sun path, a span only)
+/// with f_d the diffuse share of the global horizontal irradiance and f_s = 1 − f_d.
+/// The coefficients are the upper envelope of the measured errors, so the estimate is
+/// conservative on the plants it was fitted to; a plant much coarser (large triangles
+/// against the shadows that cross them) can exceed it, which the docs say.
+///
+/// The error is the discretization's alone: the single upward ground light (model.md
+/// §6) costs more than that on leaves lit from below (docs/score_accuracy.md) and is
+/// not part of the estimate.
+#include "skyleaf/sky.h"
+
+#include <string>
+
+namespace skyleaf {
+
+struct ErrorModelTerm {
+  double amplitude = 0.0;  ///< a or b: the error at p = 16 (or n = 100)
+  double exponent = 0.0;   ///< α or β
+};
+
+struct ErrorModel {
+  ErrorModelTerm diffuse_median, diffuse_p95;  ///< in p
+  double samples_median = 0.0, samples_p95 = 0.0;  ///< c_q: how much m = 1 adds over m → ∞
+  ErrorModelTerm sun_median, sun_p95;          ///< in n
+};
+
+/// The fitted model (coefficients and where they come from: docs/speed_accuracy.md).
+const ErrorModel& fitted_error_model();
+
+struct ErrorEstimate {
+  double median = 0.0, p95 = 0.0;  ///< fractions (0.01 = 1 %)
+};
+
+/// What the estimate needs to know about the sky.
+struct SkyShare {
+  double diffuse_fraction = 1.0;  ///< f_d in [0, 1]
+  bool span = false;              ///< n matters (a span with a sun)
+  double lit_fraction = 1.0;      ///< share of the span's steps with the sun up: sun lights ≈ lit · n
+};
+
+/// e_q(p, m, n); n is ignored unless share.span.
+ErrorEstimate estimate_error(const ErrorModel& model, const SkyShare& share, int lights, int samples, int steps);
+
+/// A choice of (p, m, n) for a tolerance.
+struct DiscretizationChoice {
+  double tolerance = 0.0;  ///< the p95 per-leaf error asked for (fraction)
+  int lights = 0, samples = 0, steps = 0;  ///< steps 0: not a span
+  ErrorEstimate estimate;
+  double rays_per_triangle = 0.0;  ///< m · (p + sun lights + 1): the cost model
+  SkyShare share;
+  bool met = true;  ///< false: even the finest choice misses the tolerance (it is used anyway)
+};
+
+/// The cheapest (p ∈ 16…65536 powers of 4, m ∈ {1, 4, 9, 16}, n ∈ a ladder from 10
+/// to 10 000 for a span) whose estimated p95 is ≤ tolerance, by rays per receiver
+/// triangle (the sky's own time is paid once per sky and left out). Throws
+/// InputError for a tolerance outside (0, 1].
+DiscretizationChoice choose_discretization(const ErrorModel& model, const SkyShare& share, double tolerance);
+
+/// The sky's shares, from a coarse sky (p = 4) of `conditions`: cheap, and p does not
+/// change f_d.
+SkyShare sky_share(const SkyConditions& conditions, const DiscretizeOptions& options);
+
+}  // namespace skyleaf

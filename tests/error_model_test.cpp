@@ -1,0 +1,134 @@
+// The error model of --tolerance and its inverse, and `skyleaf score --tolerance`.
+#include "skyleaf/error_model.h"
+
+#include "cli_run.h"
+#include "skyleaf/error.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace skyleaf {
+namespace {
+
+const SkyShare kOvercast{1.0, false, 1.0};
+const SkyShare kClearDay{0.25, true, 0.7};
+
+TEST(ErrorModel, FallsWithEveryKnob) {
+  const ErrorModel& m = fitted_error_model();
+  for (const SkyShare& s : {kOvercast, kClearDay}) {
+    const ErrorEstimate a = estimate_error(m, s, 64, 1, 100);
+    EXPECT_GT(a.p95, estimate_error(m, s, 256, 1, 100).p95);
+    EXPECT_GE(a.p95, estimate_error(m, s, 64, 16, 100).p95);
+    EXPECT_GE(a.p95, a.median);
+    EXPECT_GT(a.median, 0.0);
+  }
+  // n matters only for a span with a sun.
+  EXPECT_EQ(estimate_error(m, kOvercast, 64, 1, 10).p95, estimate_error(m, kOvercast, 64, 1, 1000).p95);
+  EXPECT_GT(estimate_error(m, kClearDay, 64, 1, 10).p95, estimate_error(m, kClearDay, 64, 1, 1000).p95);
+}
+
+TEST(ErrorModel, ChoiceMeetsTheToleranceAtTheLeastCost) {
+  const ErrorModel& m = fitted_error_model();
+  for (const SkyShare& s : {kOvercast, kClearDay}) {
+    double previous_cost = 0.0;
+    for (double tol : {0.2, 0.05, 0.02, 0.01, 0.005, 0.002}) {
+      const DiscretizationChoice c = choose_discretization(m, s, tol);
+      ASSERT_TRUE(c.met) << tol;
+      EXPECT_LE(c.estimate.p95, tol);
+      EXPECT_GE(c.rays_per_triangle, previous_cost) << "a tighter tolerance never costs less";
+      previous_cost = c.rays_per_triangle;
+      EXPECT_EQ(c.steps > 0, s.span);
+      // No cheaper neighbour meets it: a quarter of the lights, or a fifth fewer steps.
+      if (c.lights > 16) EXPECT_GT(estimate_error(m, s, c.lights / 4, c.samples, c.steps).p95, tol);
+      if (s.span && c.steps > 10) EXPECT_GT(estimate_error(m, s, c.lights, c.samples, c.steps * 4 / 5).p95, tol * 0.999);
+    }
+  }
+}
+
+TEST(ErrorModel, ExtremeTolerances) {
+  const ErrorModel& m = fitted_error_model();
+  const DiscretizationChoice loose = choose_discretization(m, kClearDay, 1.0);
+  EXPECT_EQ(loose.lights, 16);
+  EXPECT_EQ(loose.samples, 1);
+  const DiscretizationChoice tight = choose_discretization(m, kOvercast, 1e-9);
+  EXPECT_FALSE(tight.met);
+  EXPECT_EQ(tight.lights, 65536);
+  EXPECT_THROW(choose_discretization(m, kOvercast, 0.0), InputError);
+  EXPECT_THROW(choose_discretization(m, kOvercast, 1.5), InputError);
+  EXPECT_THROW(choose_discretization(m, kOvercast, std::nan("")), InputError);
+}
+
+TEST(ErrorModel, SkyShares) {
+  SkyConditions c;
+  c.model = parse_sky_model("cie:12");
+  c.site = {51.97, 5.67, 0.0};
+  c.timing = SunTiming::kSpan;
+  c.from = parse_utc_time("2026-06-21T00:00Z");
+  c.to = parse_utc_time("2026-06-22T00:00Z");
+  c.steps = 96;
+  const SkyShare day = sky_share(c, DiscretizeOptions{});
+  EXPECT_TRUE(day.span);
+  EXPECT_GT(day.diffuse_fraction, 0.1);
+  EXPECT_LT(day.diffuse_fraction, 0.4);
+  EXPECT_NEAR(day.lit_fraction, 16.7 / 24.0, 0.03);  // day length at 52° N at the solstice
+  c.model = parse_sky_model("cie:1");
+  c.timing = SunTiming::kFixed;
+  c.sun_zenith_rad = deg_to_rad(50.0);
+  c.dhi_w_m2 = 150.0;
+  c.dni_w_m2 = 0.0;
+  const SkyShare overcast = sky_share(c, DiscretizeOptions{});
+  EXPECT_FALSE(overcast.span);
+  EXPECT_DOUBLE_EQ(overcast.diffuse_fraction, 1.0);
+  // Polar night: nothing is lit; the share is still well defined.
+  c = {};
+  c.model = parse_sky_model("cie:12");
+  c.site = {80.0, 0.0, 0.0};
+  c.timing = SunTiming::kSpan;
+  c.from = parse_utc_time("2026-12-21T00:00Z");
+  c.to = parse_utc_time("2026-12-22T00:00Z");
+  c.steps = 24;
+  const SkyShare night = sky_share(c, DiscretizeOptions{});
+  EXPECT_FALSE(night.span);
+  EXPECT_EQ(night.lit_fraction, 0.0);
+  EXPECT_DOUBLE_EQ(night.diffuse_fraction, 1.0);
+}
+
+TEST(CliScoreTolerance, PicksReportsAndRefusesConflicts) {
+  test::TempDir dir;
+  {
+    std::ofstream f(dir / "plant.obj");
+    f << "v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\n"
+         "v -0.3 -0.3 0.3\nv 0.3 -0.3 0.3\nv 0.3 0.3 0.3\nv -0.3 0.3 0.3\n"
+         "g lower\nf 1 2 3 4\ng upper\nf 5 6 7 8\n";
+  }
+  const std::string plant = dir / "plant.obj";
+  const test::CliResult r = test::run_cli({"score", plant, "--model", "cie:1", "--dhi", "150", "--dni", "0",
+                                           "--sun-zenith", "50", "--sun-azimuth", "180", "--tolerance", "2", "-o",
+                                           dir / "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("--tolerance 2 %"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(dir / "out/plant.summary.json"));
+  const DiscretizationChoice want = choose_discretization(fitted_error_model(), kOvercast, 0.02);
+  EXPECT_EQ(j["tolerance"]["lights"], want.lights);
+  EXPECT_EQ(j["tolerance"]["samples"], want.samples);
+  EXPECT_EQ(j["tolerance"]["steps"], 0);
+  EXPECT_LE(j["tolerance"]["estimated_p95"].get<double>(), 0.02);
+  EXPECT_EQ(j["counts"]["lights"]["sky"].get<int>(), want.lights) << "the sky was made with the chosen p";
+
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"score", plant, "--tolerance", "1", "--lights", "64"},
+        {"score", plant, "--tolerance", "1", "--samples", "4"},
+        {"score", plant, "--tolerance", "1", "--sky", dir.path().string()},
+        {"score", plant, "--tolerance", "0"},
+        {"score", plant, "--tolerance", "250"}}) {
+    const test::CliResult b = test::run_cli(bad);
+    EXPECT_EQ(b.code, 2) << bad.back() << ": " << b.err;
+    EXPECT_FALSE(b.err.empty());
+  }
+}
+
+}  // namespace
+}  // namespace skyleaf
