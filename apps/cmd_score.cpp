@@ -9,7 +9,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
 
 namespace skyleaf::cli {
 namespace {
@@ -23,27 +25,99 @@ struct ScoreArgs {
   std::optional<std::string> render;
   std::string view = "az=135,el=30";
   bool quiet = false;
+  std::optional<double> tolerance_pct;
 };
 
+// --tolerance: the error model (error_model.h) picks p, m and n for each plant, so the
+// flags it sets may not be given and the sky cannot come from a directory.
+void check_tolerance_flags(const ScoreArgs& a, const CLI::App& app) {
+  if (!a.sky_dir.empty())
+    throw InputError("--tolerance picks the sky's lights and steps itself: give the sky flags, not --sky DIR");
+  for (const char* flag : {"--lights", "--steps", "--samples"})
+    if (app.count(flag) > 0)
+      throw InputError(std::string("--tolerance picks ") + flag + " itself: give one or the other");
+  const double t = *a.tolerance_pct;
+  if (!(t > 0.0 && t <= 100.0)) throw InputError("--tolerance " + std::to_string(t) + " is outside (0, 100] %");
+}
+
+// The skies of a --tolerance run, one per (p, n) the plants need.
+class ToleranceSkies {
+ public:
+  ToleranceSkies(const ScoreArgs& a, const CLI::App& app) : args_(a), app_(app) {
+    SkyConditions conditions;
+    DiscretizeOptions discretize;
+    resolve_sky_flags(a.sky, conditions, discretize);
+    share_ = sky_share(conditions, discretize);
+  }
+  DiscretizationChoice choose(const Mesh& mesh, const std::vector<uint8_t>& receiver) const {
+    SkyShare share = share_;
+    share.triangles_per_leaf = triangles_per_leaf(mesh, receiver);
+    return choose_discretization(fitted_error_model(), share, *args_.tolerance_pct / 100.0);
+  }
+  const SkySource& sky(const DiscretizationChoice& c) {
+    const std::pair<int, int> key{c.lights, c.steps};
+    auto it = skies_.find(key);
+    if (it != skies_.end()) return it->second;
+    SkyFlags flags = args_.sky;
+    flags.discretize.lights = c.lights;
+    if (c.steps > 0) flags.steps = c.steps;
+    return skies_.emplace(key, sky_from_flags("", flags, app_)).first->second;
+  }
+
+ private:
+  const ScoreArgs& args_;
+  const CLI::App& app_;
+  SkyShare share_;
+  std::map<std::pair<int, int>, SkySource> skies_;
+};
+
+void print_choice(std::ostream& out, const std::string& plant, const DiscretizationChoice& c) {
+  out << "skyleaf score: " << plant << ": --tolerance " << 100.0 * c.tolerance
+      << " % (p95 per leaf, discretization only): p = " << c.lights << ", m = " << c.samples;
+  if (c.steps > 0) out << ", n = " << c.steps;
+  out << " (" << c.share.triangles_per_leaf << " triangles per leaf); estimated median " << 100.0 * c.estimate.median
+      << " %, p95 " << 100.0 * c.estimate.p95 << " %" << (c.met ? "" : " (the finest choice: the tolerance is not met)")
+      << "\n";
+}
 
 void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
   const ScoreOptions options = resolve_score_flags(a.scoring);
+  if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);
   require_plant_files(a.plants);
   if (a.render && !a.render->empty() && a.plants.size() > 1)
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
 
-  const SkySource sky = sky_from_flags(a.sky_dir, a.sky, app);
+  std::optional<SkySource> fixed_sky;
+  std::optional<ToleranceSkies> tolerance_skies;
+  if (a.tolerance_pct) tolerance_skies.emplace(a, app);
+  else fixed_sky = sky_from_flags(a.sky_dir, a.sky, app);
 
   for (const std::string& plant : a.plants) {
     Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());
-    const PlantScore score = score_plant(plant, sky, options, [&](std::size_t d, std::size_t t) { progress(d, t); });
+    const FluxProgress on_progress = [&](std::size_t d, std::size_t t) { progress(d, t); };
+    ScoreOptions plant_options = options;
+    const SkySource* sky = fixed_sky ? &*fixed_sky : nullptr;
+    PlantScore score;
+    if (!tolerance_skies) {
+      score = score_plant(plant, *sky, options, on_progress);
+    } else {
+      PreparedPlant prepared = load_plant(plant, options.load);
+      const std::vector<uint8_t> receiver = select_receivers(prepared.mesh, options.receivers);
+      const DiscretizationChoice c = tolerance_skies->choose(prepared.mesh, receiver);
+      plant_options.flux.samples = c.samples;
+      plant_options.choice = c;
+      if (!a.quiet) print_choice(out, plant, c);
+      sky = &tolerance_skies->sky(c);
+      build_scene(prepared);
+      score = trace_plant(prepared, receiver, *sky, plant_options, on_progress);
+    }
     ScoreOutputOptions o;
     o.out_dir = a.output;
     o.stem = std::filesystem::path(plant).stem().string();
     o.view = view;
     if (a.render) o.render = a.render->empty() ? (std::filesystem::path(a.output) / (o.stem + ".png")).string() : *a.render;
-    const std::vector<std::string> files = write_score_outputs(score, sky, options, o);
+    const std::vector<std::string> files = write_score_outputs(score, *sky, plant_options, o);
     if (a.quiet) continue;
     const MeshLoadReport& r = score.report;
     double total = 0.0;
@@ -52,7 +126,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
         << " scored, " << (r.faces_in_file - r.faces_scored) << " skipped; " << score.mesh.triangle_count()
         << " triangles, " << score.leaves.size() << " receiving leaves (" << r.leaf_source << "); "
         << score.flux.rays << " rays in " << score.seconds.trace << " s\n"
-        << "  intercepted " << total << (sky.relative ? " Lz sr m2" : " W") << " under " << sky.lights.size()
+        << "  intercepted " << total << (sky->relative ? " Lz sr m2" : " W") << " under " << sky->lights.size()
         << " lights\n";
     for (const std::string& f : files) out << "  wrote " << f << "\n";
   }
@@ -73,6 +147,9 @@ void add_score_command(CLI::App& app, Command& command) {
       ->expected(0, 1)
       ->group(picture);
   sub->add_option("--view", args->view, "az=DEG,el=DEG, or top, north, south, east, west")->group(picture);
+  sub->add_option("--tolerance", args->tolerance_pct,
+                  "pick p, m and n for this 95th-percentile per-leaf error, percent (docs/speed_accuracy.md)")
+      ->group("Scoring");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   sub->callback([args, sub, &command] {
     command.action = [args, sub](std::ostream& out, std::ostream& err) { run_score(*args, *sub, out, err); };

@@ -14,5 +14,6 @@ void add_generate_command(CLI::App& app, Command& command);
 void add_compare_command(CLI::App& app, Command& command);
 void add_batch_command(CLI::App& app, Command& command);
 void add_merge_command(CLI::App& app, Command& command);
+void add_study_command(CLI::App& app, Command& command);
 
 }  // namespace skyleaf::cli

@@ -2,6 +2,7 @@
 /// Scoring one plant: load the mesh, select receivers, build the Embree scene, cast
 /// the shadow rays and sum per leaf. What `skyleaf score` runs for each plant.
 #include "skyleaf/adaptive_flux.h"
+#include "skyleaf/error_model.h"
 #include "skyleaf/leaf_flux.h"
 #include "skyleaf/leaf_table.h"
 #include "skyleaf/mesh_io.h"
@@ -24,6 +25,8 @@ struct ScoreOptions {
   /// Set: the sky is refined per receiver (adaptive_flux.h) instead of traced at its
   /// fixed p; the sky needs p ≥ 64.
   std::optional<RefineOptions> refine;
+  /// The (p, m, n) `--tolerance` chose (error_model.h), reported in the summary.
+  std::optional<DiscretizationChoice> choice;
 };
 
 struct PhaseSeconds {
