@@ -192,6 +192,27 @@ TEST(StabilityScene, MillimetreLeavesFarFromTheOrigin) {
   }
 }
 
+// A millimetre scene at UTM-like distances (1e6–1e7 m): the ray offset's floor of 64
+// double spacings of the farthest coordinate keeps origins in front of their own leaf
+// (without it, 1e-6 of a 1 mm radius is below the spacing of doubles at 1e7 m and half
+// of the difference below was lost: 0.50 of the largest flux, docs/stability.md).
+TEST(StabilityScene, MillimetreSceneAtUtmDistances) {
+  const Mesh centred = shading_scene(1.0 / 200.0);
+  const Sky sky = slanted_sun_sky(1024);
+  const FluxResult base = compute_flux(centred, {}, sky.lights, EmbreeScene(centred), samples(16));
+  for (const Vec3& offset : {Vec3{1e6, 1e6, 0.0}, Vec3{4e6, 7e6, 0.0}, Vec3{0.0, 0.0, 1e7}}) {
+    const Mesh far = translated(centred, offset);
+    const FluxResult r = compute_flux(far, {}, sky.lights, EmbreeScene(far), samples(16));
+    test::expect_finite(r);
+    const double d = largest_relative_difference(base, r);
+    std::printf("offset (%g, %g, %g): largest triangle difference %.2e, ray offset %.2e m\n", offset.x, offset.y,
+                offset.z, d, r.ray_offset_m);
+    // The corners themselves are only known to ε·|x| = 2e-9 m at 1e7 m, 2e-6 of a 1 mm
+    // leaf; areas and shadow edges move by a few times that (measured 1.1e-5).
+    EXPECT_LT(d, 1e-4) << "a 1 mm scene " << glm::length(offset) << " m out";
+  }
+}
+
 // (c) Leaves of 1 mm² in a plant of normal size (the default rosette, 14 cm across,
 // 2592 triangles), at the origin and 10 km from it: one above a blade (its front sees
 // every light, its back is hidden from the ground), one under a blade (hidden from the

@@ -4,6 +4,8 @@
 #include "skyleaf/triangle_samples.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace skyleaf {
 
@@ -34,7 +36,13 @@ ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_
   const Bounds bounds = mesh_bounds(mesh);
   const double radius = std::max(bounds.radius(), 1e-9);
   ShadowRayGeometry g;
-  g.offset_m = requested_offset_m >= 0.0 ? requested_offset_m : std::max(1e-6 * radius, 1e-12);
+  // Float precision of the centred scene is ~1e-7 of its radius; the origins are
+  // formed in double world coordinates, whose spacing at |x| is ε|x|: far from the
+  // origin (UTM-like coordinates, 1e6–1e7 m) a millimetre scene needs the latter.
+  const double far = std::max({std::abs(bounds.lo.x), std::abs(bounds.lo.y), std::abs(bounds.lo.z),
+                               std::abs(bounds.hi.x), std::abs(bounds.hi.y), std::abs(bounds.hi.z)});
+  const double floor_m = std::max(1e-12, 64.0 * std::numeric_limits<double>::epsilon() * far);
+  g.offset_m = requested_offset_m >= 0.0 ? requested_offset_m : std::max(1e-6 * radius, floor_m);
   // Every occluder lies within the bounding sphere, whatever the origin.
   g.t_far_m = 2.0 * radius + 4.0 * g.offset_m;
   return g;

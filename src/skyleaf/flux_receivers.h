@@ -29,7 +29,8 @@ struct ShadowRayGeometry {
 };
 
 /// The geometry for a mesh: requested_offset_m ≥ 0 is used as is; < 0 means
-/// 1e-6 × the scene's bounding radius (FluxOptions::ray_offset_m).
+/// 1e-6 × the scene's bounding radius (FluxOptions::ray_offset_m), but at least
+/// 64 double ulps of the farthest coordinate (a tiny scene far from the origin).
 ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_m);
 
 }  // namespace skyleaf

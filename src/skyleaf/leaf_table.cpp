@@ -1,5 +1,6 @@
 #include "skyleaf/leaf_table.h"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 
@@ -28,9 +29,19 @@ std::vector<uint8_t> closed_shell_leaves(const Mesh& mesh) {
   for (std::size_t v = 0; v < mesh.positions.size(); ++v)
     welded[v] = weld.emplace(mesh.positions[v], static_cast<uint32_t>(weld.size())).first->second;
 
+  // A leaf is a closed shell when every edge of it is used by exactly two of its
+  // triangles. One sorted list of (leaf, edge) uses instead of a hash map per leaf:
+  // a canopy of 10^6 triangles has 10^5 leaves, and that many maps cost more to
+  // allocate than the whole sort.
+  struct EdgeUse {
+    uint32_t leaf;
+    uint64_t edge;
+    bool operator<(const EdgeUse& o) const { return leaf != o.leaf ? leaf < o.leaf : edge < o.edge; }
+    bool operator==(const EdgeUse& o) const { return leaf == o.leaf && edge == o.edge; }
+  };
   std::vector<uint32_t> leaf_triangles(mesh.leaves.size(), 0);
-  std::vector<uint8_t> open(mesh.leaves.size(), 0);
-  std::vector<std::unordered_map<uint64_t, uint32_t>> edges(mesh.leaves.size());
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * mesh.triangle_count());
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const uint32_t leaf = mesh.triangle_leaf[t];
     ++leaf_triangles[leaf];
@@ -39,16 +50,19 @@ std::vector<uint8_t> closed_shell_leaves(const Mesh& mesh) {
       uint64_t b = welded[mesh.triangles[t][static_cast<std::size_t>((e + 1) % 3)]];
       if (a == b) continue;
       if (a > b) std::swap(a, b);
-      ++edges[leaf][(a << 32) | b];
+      uses.push_back({leaf, (a << 32) | b});
     }
   }
-  std::vector<uint8_t> closed(mesh.leaves.size(), 0);
-  for (std::size_t l = 0; l < mesh.leaves.size(); ++l) {
-    if (leaf_triangles[l] < 4) continue;
-    bool all_two = true;
-    for (const auto& [key, uses] : edges[l]) all_two &= uses == 2;
-    closed[l] = all_two;
+  std::sort(uses.begin(), uses.end());
+  std::vector<uint8_t> open(mesh.leaves.size(), 0);
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j] == uses[i]) ++j;
+    if (j - i != 2) open[uses[i].leaf] = 1;
+    i = j;
   }
+  std::vector<uint8_t> closed(mesh.leaves.size(), 0);
+  for (std::size_t l = 0; l < mesh.leaves.size(); ++l) closed[l] = leaf_triangles[l] >= 4 && !open[l];
   return closed;
 }
 

@@ -1,6 +1,7 @@
 #include "skyleaf/reference_flux.h"
 
 #include "skyleaf/error.h"
+#include "skyleaf/flux_receivers.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -302,9 +303,9 @@ ReferenceResult compute_reference_flux(const Mesh& mesh, const std::vector<uint8
   if (options.ground == ReferenceGround::kIsotropic)
     s.ground_radiance = sky.options.albedo * sky.budget.global_horizontal / kPi;
   // The offset and t_far rule of compute_flux, so both see the same occluders.
-  const double radius = std::max(mesh_bounds(mesh).radius(), 1e-9);
-  s.offset = options.ray_offset_m >= 0.0 ? options.ray_offset_m : std::max(1e-6 * radius, 1e-12);
-  s.t_far = 2.0 * radius + 4.0 * s.offset;
+  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m);
+  s.offset = geometry.offset_m;
+  s.t_far = geometry.t_far_m;
 
   std::vector<TriangleState> states;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
