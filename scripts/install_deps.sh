@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages skyleaf builds with. Idempotent and quiet when all
-# are present; needs root (or sudo) only when something is missing.
+# Installs the Debian 12 packages skyleaf builds with, and any extra packages named as
+# arguments (scripts/fuzz.sh asks for clang and libFuzzer this way). Idempotent and
+# quiet when all are present; needs root (or sudo) only when something is missing.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenmesh-dev libglm-dev libopenexr-dev libtbb-dev
   libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev
+  "$@"
 )
 
 missing=()

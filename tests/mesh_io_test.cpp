@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -19,11 +18,7 @@ namespace skyleaf {
 namespace {
 
 using test::TempDir;
-
-void write_file(const std::string& path, const std::string& contents) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-}
+using test::write_file;
 
 Mesh load(const std::string& path, MeshLoadReport* report = nullptr, const MeshLoadOptions& options = {}) {
   return load_mesh(path, options, report);
@@ -464,9 +459,8 @@ TEST(MeshIoErrors, HugeDeclaredCountThrowsFast) {
       "property float z\nelement face 100000000\nproperty list uchar int vertex_indices\nend_header\n";
   s.resize(1024, '\0');
   write_file(dir / "huge.ply", s);
-  const auto t0 = std::chrono::steady_clock::now();
+  // Without a reserve of 10^8 vertices: mesh_io_faults_test.cpp checks it under RLIMIT_AS.
   expect_input_error(dir / "huge.ply", "100000000 vertex elements");
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
   std::string a = "ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\n"
                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n";
   write_file(dir / "huge_ascii.ply", a);

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the tests: fresh temporary directories and file reading.
+// Helpers shared by the tests: fresh temporary directories, file reading and writing.
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -34,6 +34,11 @@ inline std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+inline void write_file(const std::string& path, const std::string& contents) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
 }
 
 inline std::string test_data(const std::string& name) { return std::string(SKYLEAF_TEST_DATA) + "/" + name; }

@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace skyleaf {
 namespace {
@@ -20,11 +19,14 @@ std::string temporary_name(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
 }
 
-void sync_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;  // the rename below reports real trouble
-  ::fsync(fd);
+// Flushes the file to the disk: a full disk may only say so here (delayed allocation).
+void sync_file(const std::string& path, const std::string& final_path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError("cannot write '" + final_path + "': " + std::strerror(errno));
+  const int synced = ::fsync(fd);
+  const int error = errno;
   ::close(fd);
+  if (synced != 0) throw IoError("cannot write '" + final_path + "': " + std::strerror(error));
 }
 
 }  // namespace
@@ -34,7 +36,7 @@ void write_file_atomically(const std::string& path,
   const std::string tmp = temporary_name(path);
   try {
     write(tmp);
-    sync_file(tmp);
+    sync_file(tmp, path);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
       throw IoError("cannot write '" + path + "': " + std::strerror(errno));
   } catch (...) {
@@ -46,11 +48,25 @@ void write_file_atomically(const std::string& path,
 
 void write_text_atomically(const std::string& path, const std::string& contents) {
   write_file_atomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw IoError("cannot create '" + tmp + "': " + std::strerror(errno));
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) throw IoError("cannot write '" + tmp + "' (disk full?)");
+    // POSIX calls rather than a stream, so that the reason (ENOSPC, EFBIG, EIO) of a
+    // short write or a failed close reaches the message.
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw IoError("cannot write '" + path + "': cannot create '" + tmp + "': " + std::strerror(errno));
+    const char* p = contents.data();
+    std::size_t left = contents.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fd, p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int error = n < 0 ? errno : EIO;
+        ::close(fd);
+        throw IoError("cannot write '" + path + "': " + std::strerror(error) + " after " +
+                      std::to_string(contents.size() - left) + " of " + std::to_string(contents.size()) + " bytes");
+      }
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
   });
 }
 

@@ -8,11 +8,13 @@ namespace skyleaf {
 
 /// Calls `write(temporary_path)`, which must create the file at that path, then
 /// fsyncs and renames it to `path`. On any exception the temporary is removed and
-/// the exception propagates. Throws IoError when the rename fails.
+/// the exception propagates: `path` is then untouched (an older file there stays
+/// whole). Throws IoError naming `path` when the fsync or the rename fails.
 void write_file_atomically(const std::string& path,
                            const std::function<void(const std::string& temporary_path)>& write);
 
-/// Writes `contents` to `path` atomically. Throws IoError on failure.
+/// Writes `contents` to `path` atomically. Throws IoError naming `path` and the system's
+/// reason (disk full, file too large, ...) when a write, the close or the rename fails.
 void write_text_atomically(const std::string& path, const std::string& contents);
 
 /// Creates `dir` and its parents if missing. Throws IoError on failure.

@@ -171,13 +171,32 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-RawMesh read_raw(const std::string& path, bool want_extra_properties) {
+void check_extension(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".obj" && ext != ".ply")
     throw InputError("mesh file '" + path + "': unknown extension '" + ext + "'; expected .obj or .ply");
-  const std::string bytes = mesh_io::read_whole_file(path);
-  return ext == ".obj" ? mesh_io::read_obj(path, bytes) : mesh_io::read_ply(path, bytes, want_extra_properties);
 }
+
+RawMesh parse_raw(const std::string& bytes, const std::string& path, bool want_extra_properties) {
+  check_extension(path);
+  return lower_extension(path) == ".obj" ? mesh_io::read_obj(path, bytes)
+                                         : mesh_io::read_ply(path, bytes, want_extra_properties);
+}
+
+RawMesh read_raw(const std::string& path, bool want_extra_properties) {
+  check_extension(path);  // before the read: a wrong extension is the clearer message
+  return parse_raw(mesh_io::read_whole_file(path), path, want_extra_properties);
+}
+
+void check_options(const MeshLoadOptions& options) {
+  if (!std::isfinite(options.unit_to_m) || options.unit_to_m <= 0.0)
+    throw InputError("mesh unit: expected a positive number of metres per unit, got " +
+                     std::to_string(options.unit_to_m));
+  if (!std::isfinite(options.north_deg))
+    throw InputError("mesh north: expected a finite angle in degrees");
+}
+
+Mesh mesh_from_raw(RawMesh raw, const std::string& path, const MeshLoadOptions& options, MeshLoadReport* report);
 
 Vec3 to_enu(Vec3 p, const MeshLoadOptions& options, double cos_n, double sin_n) {
   if (options.up == MeshLoadOptions::Up::kY) p = Vec3{p.x, -p.z, p.y};
@@ -202,13 +221,20 @@ double parse_unit(const std::string& unit) {
 }
 
 Mesh load_mesh(const std::string& path, const MeshLoadOptions& options, MeshLoadReport* report) {
-  if (!std::isfinite(options.unit_to_m) || options.unit_to_m <= 0.0)
-    throw InputError("mesh unit: expected a positive number of metres per unit, got " +
-                     std::to_string(options.unit_to_m));
-  if (!std::isfinite(options.north_deg))
-    throw InputError("mesh north: expected a finite angle in degrees");
+  check_options(options);
+  return mesh_from_raw(read_raw(path, false), path, options, report);
+}
 
-  RawMesh raw = read_raw(path, false);
+Mesh load_mesh_from_bytes(const std::string& bytes, const std::string& name, const MeshLoadOptions& options,
+                          MeshLoadReport* report) {
+  check_options(options);
+  return mesh_from_raw(parse_raw(bytes, name, false), name, options, report);
+}
+
+namespace {
+
+// Triangulates the scored faces of `raw`, assigns leaves and moves to ENU.
+Mesh mesh_from_raw(RawMesh raw, const std::string& path, const MeshLoadOptions& options, MeshLoadReport* report) {
   MeshLoadReport rep;
   rep.vertices = raw.positions.size();
   rep.faces_in_file = raw.face_count();
@@ -289,6 +315,8 @@ Mesh load_mesh(const std::string& path, const MeshLoadOptions& options, MeshLoad
   if (report != nullptr) *report = std::move(rep);
   return mesh;
 }
+
+}  // namespace
 
 std::vector<std::pair<std::string, std::vector<double>>> read_ply_face_properties(const std::string& path) {
   if (lower_extension(path) != ".ply")

@@ -84,9 +84,16 @@ double parse_unit(const std::string& unit);
 ///
 /// Throws InputError (naming the file and the line, or the element index for binary PLY)
 /// for a missing file, an unknown extension, syntax errors, non-finite coordinates,
-/// indices out of range, truncated files, header counts the file cannot hold, or no
+/// indices out of range, truncated files, header counts the file cannot hold, data after
+/// the last element a PLY header declares (a count too small), or no
 /// scored faces; IoError when an existing file cannot be read. `report` may be null.
 Mesh load_mesh(const std::string& path, const MeshLoadOptions& options, MeshLoadReport* report);
+
+/// load_mesh on a file's bytes already in memory (the fuzz harnesses use it): `name`
+/// stands for the file in every message and its extension (.obj or .ply, any case)
+/// picks the reader. The same results and the same InputErrors as load_mesh.
+Mesh load_mesh_from_bytes(const std::string& bytes, const std::string& name, const MeshLoadOptions& options,
+                          MeshLoadReport* report);
 
 /// The per-face scalar properties of a PLY file other than `leaf_id`/`organ_id`, in file
 /// face order, as doubles — e.g. to read back what write_scored_ply wrote. InputError as

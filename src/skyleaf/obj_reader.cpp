@@ -130,7 +130,7 @@ class ObjParser {
       if (index == 0) fail(path_, line_no, "face vertex index 0 is out of range; OBJ indices start at 1");
       if (index < 0) {
         // Relative: −1 is the last vertex defined so far.
-        if (-index > nv)
+        if (index < -nv)  // not −index > nv: −INT64_MIN overflows
           fail(path_, line_no, "face vertex index " + std::to_string(index) + " is out of range; only " +
                                    std::to_string(nv) + " vertices are defined before it");
         index += nv;

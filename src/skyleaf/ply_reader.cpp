@@ -3,7 +3,8 @@
 // vertex_index) lists with any integer count and index types, and leaf_id / organ_id;
 // skips every other property and element. Declared counts are checked against the
 // file size before anything is reserved, so a lying header cannot cause a huge
-// allocation, and every read is bounds-checked.
+// allocation, and every read is bounds-checked; data after the last declared element
+// is an error (a count too small), not silently dropped.
 #include "skyleaf/error.h"
 #include "skyleaf/mesh_io_internal.h"
 
@@ -161,6 +162,13 @@ class BodyReader {
     return s;
   }
   std::size_t line() const { return format_ == Format::kAscii ? element_line_ : 0; }
+  /// The line of the next non-blank character (ASCII), 0 for binary.
+  std::size_t line_after() const {
+    if (format_ != Format::kAscii) return 0;
+    std::size_t line = line_;
+    for (const char* q = p_; q < end_ && (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n'); ++q) line += *q == '\n';
+    return line;
+  }
   std::size_t bytes_left() const { return static_cast<std::size_t>(end_ - p_); }
   bool only_blank_left() const {
     for (const char* q = p_; q < end_; ++q)
@@ -468,9 +476,14 @@ RawMesh read_ply(const std::string& path, const std::string& bytes, bool want_ex
       in.end_element();
     }
   }
-  if (h.format == Format::kAscii ? !in.only_blank_left() : in.bytes_left() > 0)
-    raw.warnings.push_back(path + ": " + std::to_string(in.bytes_left()) +
-                           " bytes after the last element declared by the header were ignored");
+  // Data after the last declared element means a header count is too small: reading
+  // on would guess. Trailing blanks (a final newline some writers add) are harmless.
+  if (!in.only_blank_left()) {
+    const Element& last = h.elements.back();
+    fail(path, in.line_after(),
+         std::to_string(in.bytes_left()) + " bytes of data follow the last of the " + std::to_string(last.count) +
+             " " + last.name + " elements the header declares (a header count is too small?)");
+  }
   return raw;
 }
 

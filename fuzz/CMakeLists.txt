@@ -1,0 +1,28 @@
+# libFuzzer harnesses for the readers of untrusted files (see docs/robustness.md).
+# Needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DSKYLEAF_BUILD_FUZZERS=ON
+# (scripts/fuzz.sh does). Only the reader sources are compiled, instrumented for
+# coverage and under ASan + UBSan; the rest of the library is not needed to parse.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SKYLEAF_BUILD_FUZZERS needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}. "
+                      "Configure with -DCMAKE_CXX_COMPILER=clang++ or run scripts/fuzz.sh.")
+endif()
+
+set(SKYLEAF_FUZZ_SANITIZERS address,undefined)
+set(SKYLEAF_READER_SOURCES
+  error.cpp atomic_file.cpp light.cpp lights_io.cpp
+  mesh.cpp mesh_io.cpp obj_reader.cpp ply_reader.cpp mesh_leaves.cpp)
+list(TRANSFORM SKYLEAF_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/skyleaf/)
+
+add_library(skyleaf_readers_fuzz STATIC ${SKYLEAF_READER_SOURCES})
+target_include_directories(skyleaf_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(skyleaf_readers_fuzz PUBLIC SKYLEAF_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
+# Any UB aborts (no recover), so libFuzzer records it as a crash.
+target_compile_options(skyleaf_readers_fuzz PUBLIC -g -O1 -fno-omit-frame-pointer
+  -fsanitize=fuzzer-no-link,${SKYLEAF_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
+target_link_libraries(skyleaf_readers_fuzz PUBLIC glm::glm PRIVATE skyleaf_warnings)
+
+foreach(target obj ply lights)
+  add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE skyleaf_readers_fuzz skyleaf_warnings)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,${SKYLEAF_FUZZ_SANITIZERS})
+endforeach()

@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Writes the fuzz seed corpus, fuzz/corpus/<target>/: small valid files and edge cases
+of each format, one derived from data/plants/rosette.obj. Rewrites the seeds it names
+and touches nothing else. scripts/fuzz.sh fuzzes a working copy of these folders, so
+what libFuzzer adds stays in the build folder and the committed corpus stays small."""
+import os
+import struct
+
+root = os.path.dirname(os.path.abspath(__file__))
+corpus = os.path.join(root, "corpus")
+
+
+def put(target, name, data):
+    d = os.path.join(corpus, target)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name), "wb") as f:
+        f.write(data.encode() if isinstance(data, str) else data)
+
+
+# ------------------------------------------------------------------ OBJ
+put("obj", "triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+put("obj", "groups_quad_polygon.obj",
+    "# two leaves\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 3 0 0\nv 4 0 0\nv 4 1 0\nv 3.5 1.5 0\nv 3 1 0\n"
+    "g leaf one\nf 1 2 3 4\ng stem\nf 5 6 7 8 9\n")
+put("obj", "negative_slashed_crlf.obj",
+    "o thing\r\nv 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nvt 0 0\r\nvn 0 0 1\r\n"
+    "f -3/1/1 -2//1 \\\r\n -1/1\r\nusemtl x\r\ns off\r\n")
+put("obj", "degenerate_and_concave.obj",
+    "v 0 0 0\nv 2 0 0\nv 1 0.2 0\nv 1 2 0\nv 4 0 0\nv 5 0 0\nv 6 0 0\n"
+    "f 1 2 3 4\nf 5 6 7\nf 1 1 2\nf 1 2\n")
+put("obj", "leafy_group_two_pieces.obj",
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 0 0\nv 6 0 0\nv 5 1 0\ng leaves\nf 1 2 3\nf 4 5 6\ng other\nf 1 3 2\n")
+# The first leaf of the bundled rosette, renumbered: a real blade.
+with open(os.path.join(root, "..", "data", "plants", "rosette.obj")) as f:
+    lines = f.read().splitlines()
+verts = [l for l in lines if l.startswith("v ")]
+start = lines.index("g leaf_000")
+faces = []
+for l in lines[start + 1:]:
+    if not l.startswith("f "):
+        break
+    faces.append([int(t.split("/")[0]) for t in l.split()[1:]])
+faces = faces[:40]
+used = sorted({i for f in faces for i in f})
+renumber = {old: new + 1 for new, old in enumerate(used)}
+text = "".join(verts[i - 1] + "\n" for i in used) + "g leaf_000\n"
+text += "".join("f " + " ".join(str(renumber[i]) for i in f) + "\n" for f in faces)
+put("obj", "rosette_leaf.obj", text)
+
+# ------------------------------------------------------------------ PLY
+square = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (3, 0, 0), (4, 0, 0), (4, 1, 0)]
+faces = [(0, 1, 2), (0, 2, 3), (4, 5, 6)]
+leaf = [5, 5, -2]
+put("ply", "ascii_leaf_id.ply",
+    "ply\nformat ascii 1.0\ncomment leaf_name 5 blade one\nelement vertex 7\nproperty float x\n"
+    "property float y\nproperty float z\nelement face 3\nproperty list uchar int vertex_indices\n"
+    "property int leaf_id\nend_header\n" + "".join("%g %g %g\n" % v for v in square) +
+    "".join("3 %d %d %d %d\n" % (*f, l) for f, l in zip(faces, leaf)))
+put("ply", "ascii_colours_quad.ply",
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
+    "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\n"
+    "property list uchar uint vertex_index\nend_header\n"
+    "0 0 0 255 0 0\n1 0 0 255 0 0\n1 1 0 0 255 0\n0 1 0 255 0 0\n4 0 1 2 3\n")
+
+
+def binary(endian, organ=False, extra=False, skip_element=False):
+    e = "<" if endian == "little" else ">"
+    h = "ply\nformat binary_%s_endian 1.0\nelement vertex 7\nproperty double x\nproperty double y\n" \
+        "property double z\n" % endian
+    if skip_element:
+        h += "element edge 1\nproperty int vertex1\nproperty list uchar short crease\n"
+    h += "element face 3\nproperty list uchar uint vertex_indices\nproperty short %s\n" % (
+        "organ_id" if organ else "leaf_id")
+    if extra:
+        h += "property double flux_w\n"
+    h += "end_header\n"
+    b = h.encode()
+    for v in square:
+        b += struct.pack(e + "3d", *v)
+    if skip_element:
+        b += struct.pack(e + "iBhh", 0, 2, 1, 2)
+    for f, l in zip(faces, leaf):
+        b += struct.pack(e + "B3Ih", 3, *f, l)
+        if extra:
+            b += struct.pack(e + "d", 0.25 * l)
+    return b
+
+
+put("ply", "binary_little_leaf_id.ply", binary("little"))
+put("ply", "binary_big_organ_id.ply", binary("big", organ=True))
+put("ply", "binary_little_extra_property.ply", binary("little", extra=True))
+put("ply", "binary_big_other_element.ply", binary("big", skip_element=True))
+
+# ------------------------------------------------------------------ lights
+header = "id,kind,dx,dy,dz,excitance_w_m2,solid_angle_sr\n"
+comment = "# skyleaf lights: directions toward the light in the ENU world frame (x east, y north, z up)\n"
+rows = ("0,sky,0,0,1,12.5,0.39269908169872414\n"
+        "1,sky,0.70710678118654757,0,0.70710678118654746,3.25,0.39269908169872414\n"
+        "2,sun,0.1,-0.5,0.86023252670426265,812.75,6.7993e-05\n"
+        "3,ground,0,0,-1,31.5,6.2831853071795862\n")
+put("lights", "absolute.csv", comment + header + rows)
+put("lights", "relative_crlf.csv",
+    (comment + "# relative mode: excitance_w_m2 is in units of Lz (zenith radiance = 1), not W/m2\n" + header +
+     rows).replace("\n", "\r\n"))
+put("lights", "header_only.csv", header)
+put("lights", "one_sun.csv", header + "7,sun,0,0.6,0.8,1000,6.7993e-05\n")

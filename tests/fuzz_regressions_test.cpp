@@ -1,0 +1,86 @@
+// The fuzz seeds (fuzz/corpus/<target>/) and every input a fuzzer ever broke the readers
+// with (tests/data/fuzz_regressions/<target>/), through the readers in the normal suite,
+// so they stay covered without clang: each file loads and is consistent, or is refused
+// with an InputError that names it. Any other exception is a failure.
+#include "../fuzz/lights_check.h"
+#include "../fuzz/mesh_check.h"
+#include "skyleaf/error.h"
+#include "skyleaf/lights_io.h"
+#include "skyleaf/mesh_io.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace skyleaf {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_regular_file()) out.push_back(entry.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+const fs::path kRegressions = fs::path(SKYLEAF_TEST_DATA) / "fuzz_regressions";
+const fs::path kSeeds = fs::path(SKYLEAF_TEST_DATA) / ".." / ".." / "fuzz" / "corpus";
+
+// Runs `check` (which returns the first inconsistency, "" if none) on `path`: it
+// succeeds consistently or throws an InputError naming the file. Returns true when the
+// file was accepted.
+bool expect_clean(const std::string& path, const std::function<std::string()>& check) {
+  try {
+    EXPECT_EQ(check(), "") << path;
+    return true;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << "message does not name the file: " << what;
+    return false;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << path << ": not an InputError: " << e.what();
+    return false;
+  }
+}
+
+// Checks one file as its folder's reader reads it; true when it was accepted.
+bool clean(const std::string& target, const std::string& path) {
+  if (target == "lights")
+    return expect_clean(path, [&] { return fuzz::lights_inconsistency(read_lights_csv(path), path); });
+  return expect_clean(path, [&] {
+    MeshLoadReport report;
+    const Mesh mesh = load_mesh(path, MeshLoadOptions{}, &report);
+    return fuzz::mesh_inconsistency(mesh, report);
+  });
+}
+
+TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
+  std::size_t files = 0;
+  for (const char* target : {"obj", "ply", "lights"})
+    for (const std::string& path : files_in(kRegressions / target)) {
+      clean(target, path);
+      ++files;
+    }
+  EXPECT_GE(files, 1u) << "the regression folder " << kRegressions << " is empty or missing";
+}
+
+TEST(FuzzRegressions, EverySeedIsAcceptedAsValid) {
+  // The seeds are valid files by construction (fuzz/make_corpus.py): a seed the readers
+  // refuse means a reader or a seed changed.
+  for (const char* target : {"obj", "ply", "lights"}) {
+    const auto seeds = files_in(kSeeds / target);
+    EXPECT_GE(seeds.size(), 4u) << target;
+    for (const std::string& path : seeds) EXPECT_TRUE(clean(target, path)) << path << " was refused";
+  }
+}
+
+}  // namespace
+}  // namespace skyleaf
