@@ -4,6 +4,7 @@
 #include "score_flags.h"
 #include "sky_options.h"
 
+#include <skyleaf/atomic_file.h>
 #include <skyleaf/error.h>
 #include <skyleaf/score_output.h>
 
@@ -34,6 +35,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
 
   const SkySource sky = sky_from_flags(a.sky_dir, a.sky, app);
+  check_output_directory(a.output);  // before the scoring, which may take hours
 
   for (const std::string& plant : a.plants) {
     Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "sky_options.h"
 
+#include <skyleaf/atomic_file.h>
 #include <skyleaf/error.h>
 #include <skyleaf/sky_output.h>
 
@@ -24,6 +25,7 @@ void run_sky(const SkyArgs& a, std::ostream& out) {
   if (a.map_size < 16 || a.map_size > 8192)
     throw InputError("--map-size " + std::to_string(a.map_size) + " is outside [16, 8192] pixels");
   const Sky sky = make_sky(conditions, options);  // all input errors surface before any file is written
+  check_output_directory(a.output);
   const std::vector<std::string> files = write_sky_outputs(sky, a.output, a.map_size);
   if (a.quiet) return;
   const SkyBudget& b = sky.budget;

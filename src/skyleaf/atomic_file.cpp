@@ -76,4 +76,19 @@ void make_directories(const std::string& dir) {
   if (ec) throw IoError("cannot create directory '" + dir + "': " + ec.message());
 }
 
+void check_output_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path probe = fs::absolute(dir.empty() ? "." : dir, ec);
+  if (ec) throw IoError("cannot use output directory '" + dir + "': " + ec.message());
+  // exists() is false for "file/sub" (ENOTDIR) as for a missing path: climb until
+  // something is there.
+  while (!fs::exists(probe, ec) && probe.has_relative_path()) probe = probe.parent_path();
+  if (!fs::is_directory(probe, ec))
+    throw IoError("cannot use output directory '" + dir + "': '" + probe.string() + "' is not a directory");
+  if (::access(probe.c_str(), W_OK | X_OK) != 0)
+    throw IoError("cannot use output directory '" + dir + "': '" + probe.string() + "' is not writable: " +
+                  std::strerror(errno));
+}
+
 }  // namespace skyleaf

@@ -20,4 +20,10 @@ void write_text_atomically(const std::string& path, const std::string& contents)
 /// Creates `dir` and its parents if missing. Throws IoError on failure.
 void make_directories(const std::string& dir);
 
+/// Checks, creating nothing, that `dir` could be made and written into: the nearest
+/// existing ancestor of `dir` (or `dir` itself) must be a directory this process may
+/// write in (not on a read-only file system). Throws IoError naming `dir` and the
+/// culprit otherwise. Commands call it before long work, so a bad -o fails at once.
+void check_output_directory(const std::string& dir);
+
 }  // namespace skyleaf
