@@ -1,7 +1,8 @@
 // The fuzz seeds (fuzz/corpus/<target>/) and every input a fuzzer ever broke the readers
 // with (tests/data/fuzz_regressions/<target>/), through the readers in the normal suite,
 // so they stay covered without clang: each file loads and is consistent, or is refused
-// with an InputError that names it. Any other exception is a failure.
+// with an InputError that names it (refused, when its name starts with reject_). Any
+// other exception is a failure.
 #include "../fuzz/lights_check.h"
 #include "../fuzz/mesh_check.h"
 #include "skyleaf/error.h"
@@ -66,7 +67,11 @@ TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
   std::size_t files = 0;
   for (const char* target : {"obj", "ply", "lights"})
     for (const std::string& path : files_in(kRegressions / target)) {
-      clean(target, path);
+      const bool accepted = clean(target, path);
+      // A file named reject_* was once accepted or crashed where it must be refused.
+      if (fs::path(path).filename().string().rfind("reject_", 0) == 0) {
+        EXPECT_FALSE(accepted) << path;
+      }
       ++files;
     }
   EXPECT_GE(files, 1u) << "the regression folder " << kRegressions << " is empty or missing";

@@ -70,6 +70,7 @@ TEST(LightsIo, RejectsMalformedRowsNamingTheLine) {
   expect_error(h + "0,sky,0,0,1,1,0.1\n0,sky,0,0,1,1,0.1\n", "duplicate light id");
   expect_error(h + "1.5,sky,0,0,1,1,0.1\n", "whole number");
   expect_error(h + "0,sky,0,0,1,1,0.1\n0,sky,0,0,1,1,0.1\n", "bad.csv:3");
+  expect_error(h + "0,sky,0,0,1,1" + std::string(1, '\0') + "junk,0.1\n", "excitance_w_m2");  // NUL inside a cell
 }
 
 TEST(LightsIo, MissingFileIsAnInputError) {

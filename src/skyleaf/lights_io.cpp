@@ -41,7 +41,8 @@ double number(const std::string& cell, const std::string& column, const std::str
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
-  if (cell.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+  // The whole cell must be the number: an embedded NUL would stop strtod early.
+  if (cell.empty() || end != begin + cell.size() || errno == ERANGE || !std::isfinite(v))
     fail(file, line, "column " + column + ": expected a finite number, got '" + cell + "'");
   return v;
 }
