@@ -3,8 +3,8 @@
 #include "score_flags.h"
 #include "sky_options.h"
 
-#include <skyleaf/error.h>
-#include <skyleaf/plant_render.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/report/plant_render.h>
 
 #include <CLI/CLI.hpp>
 

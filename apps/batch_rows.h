@@ -3,8 +3,8 @@
 /// `plant` and `id` becomes `--<column>=<cell>` and is parsed by the very flags of
 /// `skyleaf score` (add_sky_flags, add_score_flags, --sky), so a row means exactly what
 /// that command line means, with the same validation and defaults.
-#include <skyleaf/batch.h>
-#include <skyleaf/jobs_file.h>
+#include <skyleaf/batch/batch.h>
+#include <skyleaf/batch/jobs_file.h>
 
 #include <string>
 #include <vector>

@@ -2,8 +2,8 @@
 
 #include "commands.h"
 
-#include <skyleaf/error.h>
-#include <skyleaf/sky_summary.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/core/version.h>
 
 #include <CLI/CLI.hpp>
 

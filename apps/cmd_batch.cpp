@@ -2,10 +2,10 @@
 #include "batch_rows.h"
 #include "commands.h"
 
-#include <skyleaf/batch.h>
-#include <skyleaf/error.h>
-#include <skyleaf/jobs_file.h>
-#include <skyleaf/shard.h>
+#include <skyleaf/batch/batch.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/batch/jobs_file.h>
+#include <skyleaf/batch/shard.h>
 
 #include <chrono>
 #include <cstdio>

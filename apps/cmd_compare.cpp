@@ -5,8 +5,8 @@
 #include "score_flags.h"
 #include "sky_options.h"
 
-#include <skyleaf/compare_output.h>
-#include <skyleaf/error.h>
+#include <skyleaf/score/compare_output.h>
+#include <skyleaf/core/error.h>
 
 #include <chrono>
 #include <cmath>

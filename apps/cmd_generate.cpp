@@ -2,9 +2,9 @@
 // any size for benchmarks.
 #include "commands.h"
 
-#include <skyleaf/error.h>
-#include <skyleaf/mesh_io.h>
-#include <skyleaf/plant_generator.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/mesh/mesh_io.h>
+#include <skyleaf/mesh/plant_generator.h>
 
 #include <memory>
 

@@ -1,7 +1,7 @@
 // `skyleaf merge`: the outputs of several batch runs (shards) joined into one table.
 #include "commands.h"
 
-#include <skyleaf/merge_tables.h>
+#include <skyleaf/batch/merge_tables.h>
 
 #include <memory>
 

@@ -4,9 +4,9 @@
 #include "score_flags.h"
 #include "sky_options.h"
 
-#include <skyleaf/atomic_file.h>
-#include <skyleaf/error.h>
-#include <skyleaf/score_output.h>
+#include <skyleaf/core/atomic_file.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/score/score_output.h>
 
 #include <chrono>
 #include <filesystem>

@@ -2,9 +2,9 @@
 #include "commands.h"
 #include "sky_options.h"
 
-#include <skyleaf/atomic_file.h>
-#include <skyleaf/error.h>
-#include <skyleaf/sky_output.h>
+#include <skyleaf/core/atomic_file.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/sky/sky_output.h>
 
 #include <memory>
 

@@ -4,8 +4,8 @@
 #include "score_flags.h"
 #include "sky_options.h"
 
-#include <skyleaf/error.h>
-#include <skyleaf/tradeoff_output.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/study/tradeoff_output.h>
 
 #include <cstdio>
 #include <filesystem>

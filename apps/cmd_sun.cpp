@@ -2,10 +2,10 @@
 // row of a CSV file (for checking many cases at once).
 #include "commands.h"
 
-#include <skyleaf/atomic_file.h>
-#include <skyleaf/math.h>
-#include <skyleaf/error.h>
-#include <skyleaf/solar_position.h>
+#include <skyleaf/core/atomic_file.h>
+#include <skyleaf/core/math.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/sky/solar_position.h>
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 #include "score_flags.h"
 
-#include <skyleaf/error.h>
-#include <skyleaf/triangle_samples.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/trace/triangle_samples.h>
 
 #include <cmath>
 #include <filesystem>

@@ -1,7 +1,7 @@
 #pragma once
 /// The mesh and scoring flags that every command scoring a plant shares (`score`,
 /// `compare`): sample points, sides, receivers, and the file's frame.
-#include <skyleaf/score.h>
+#include <skyleaf/score/score.h>
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 #include "sky_options.h"
 
-#include <skyleaf/error.h>
+#include <skyleaf/core/error.h>
 
 namespace skyleaf::cli {
 

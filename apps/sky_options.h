@@ -1,8 +1,8 @@
 #pragma once
 /// The sky flags that `skyleaf sky` and every command computing a sky inline share:
 /// place, time, model and discretization.
-#include <skyleaf/sky.h>
-#include <skyleaf/sky_source.h>
+#include <skyleaf/sky/sky.h>
+#include <skyleaf/sky/sky_source.h>
 
 #include <CLI/CLI.hpp>
 

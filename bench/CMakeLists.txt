@@ -3,4 +3,4 @@
 find_package(benchmark REQUIRED)
 file(GLOB SKYLEAF_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(skyleaf_bench ${SKYLEAF_BENCHES})
-target_link_libraries(skyleaf_bench PRIVATE skyleaf skyleaf_warnings embree benchmark::benchmark)
+target_link_libraries(skyleaf_bench PRIVATE skyleaf::skyleaf skyleaf_warnings embree benchmark::benchmark)

@@ -1,9 +1,9 @@
 #include "bench_canopy.h"
 
-#include "skyleaf/morton_order.h"
-#include "skyleaf/plant_generator.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/triangle_samples.h"
+#include "skyleaf/core/morton_order.h"
+#include "skyleaf/mesh/plant_generator.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/triangle_samples.h"
 
 #include <algorithm>
 #include <chrono>

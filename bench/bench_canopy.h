@@ -3,9 +3,9 @@
 // default) with N triangles, its BVHs, and the rays the scoring loop casts at m = 1
 // (one per triangle and light, from the centroid sample lifted 1e-6 × the bounding
 // radius toward the side facing the light), so every benchmark traces the same rays.
-#include "skyleaf/light.h"
-#include "skyleaf/mesh.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/sky/light.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <cstdint>
 #include <memory>

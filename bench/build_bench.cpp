@@ -2,7 +2,7 @@
 // (bench_canopy.h), Embree's build qualities at 100 k. Counters: commit_s (rtcCommitScene
 // alone), MB (Embree's bytes after the build), peak_MB (during it), bytes_per_triangle.
 #include "bench_canopy.h"
-#include "skyleaf/peak_memory.h"
+#include "skyleaf/core/peak_memory.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,8 +1,8 @@
 #include "raw_occlusion.h"
 
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/plant_generator.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/mesh/plant_generator.h"
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>

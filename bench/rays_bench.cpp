@@ -16,7 +16,7 @@
 // when a filter selects them.
 #include "bench_canopy.h"
 #include "raw_occlusion.h"
-#include "skyleaf/peak_memory.h"
+#include "skyleaf/core/peak_memory.h"
 
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>

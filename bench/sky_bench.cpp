@@ -1,6 +1,6 @@
 // Sky generation cost against p and n (Google Benchmark). The headline case is the
 // largest sky skyleaf makes: p = 65536 over a whole summer day at n = 1000.
-#include "skyleaf/sky.h"
+#include "skyleaf/sky/sky.h"
 
 #include <benchmark/benchmark.h>
 

@@ -9,13 +9,13 @@ endif()
 
 set(SKYLEAF_FUZZ_SANITIZERS address,undefined)
 set(SKYLEAF_READER_SOURCES
-  error.cpp atomic_file.cpp light.cpp lights_io.cpp
-  mesh.cpp mesh_io.cpp obj_reader.cpp ply_reader.cpp mesh_leaves.cpp)
+  core/error.cpp core/atomic_file.cpp sky/light.cpp sky/lights_io.cpp
+  mesh/mesh.cpp mesh/mesh_io.cpp mesh/obj_reader.cpp mesh/ply_reader.cpp mesh/mesh_leaves.cpp)
 list(TRANSFORM SKYLEAF_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/skyleaf/)
 
 add_library(skyleaf_readers_fuzz STATIC ${SKYLEAF_READER_SOURCES})
-target_include_directories(skyleaf_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(skyleaf_readers_fuzz PUBLIC SKYLEAF_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
+target_include_directories(skyleaf_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/include)
+target_compile_definitions(skyleaf_readers_fuzz PUBLIC GLM_FORCE_XYZW_ONLY)
 # Any UB aborts (no recover), so libFuzzer records it as a crash.
 target_compile_options(skyleaf_readers_fuzz PUBLIC -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer-no-link,${SKYLEAF_FUZZ_SANITIZERS} -fno-sanitize-recover=all)

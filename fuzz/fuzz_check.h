@@ -3,7 +3,7 @@
 // is an InputError whose message names the file; an accepted one is internally
 // consistent. A violation aborts, which libFuzzer records as a crash with its input.
 #include "mesh_check.h"
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cstdint>
 #include <cstdio>

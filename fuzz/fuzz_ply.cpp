@@ -2,7 +2,7 @@
 // corpus and dictionary hold both), through load_mesh, and the face-property reader
 // that reads back scored meshes.
 #include "fuzz_check.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   using namespace skyleaf;

@@ -1,7 +1,7 @@
 #pragma once
 // Invariants of a successfully parsed lights file: the harness aborts on a violation,
 // tests/fuzz_regressions_test.cpp expects none.
-#include "skyleaf/lights_io.h"
+#include "skyleaf/sky/lights_io.h"
 
 #include <cmath>
 #include <set>

@@ -1,7 +1,7 @@
 #pragma once
 // Invariants of a successfully loaded mesh: the OBJ and PLY harnesses abort on a
 // violation, tests/fuzz_regressions_test.cpp expects none.
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/mesh/mesh_io.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,11 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB SKYLEAF_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# tests/<layer>/ mirrors src/skyleaf/<layer>/; tests/cli/ drives the command, tests/support/
+# holds the helpers they share.
+file(GLOB SKYLEAF_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 add_executable(skyleaf_tests ${SKYLEAF_TESTS})
-target_link_libraries(skyleaf_tests PRIVATE skyleaf skyleaf_cli skyleaf_warnings GTest::gtest_main
+target_include_directories(skyleaf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(skyleaf_tests PRIVATE skyleaf::skyleaf skyleaf_cli skyleaf_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(skyleaf_tests PRIVATE
   SKYLEAF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SKYLEAF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKYLEAF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   SKYLEAF_BINARY="$<TARGET_FILE:skyleaf_app>")
 add_dependencies(skyleaf_tests skyleaf_app)

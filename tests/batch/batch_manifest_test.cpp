@@ -1,6 +1,6 @@
 // The batch manifest: a row is complete only with its entry, the same sources, and
 // every output at the recorded size and hash.
-#include "skyleaf/batch_manifest.h"
+#include "skyleaf/batch/batch_manifest.h"
 
 #include "test_util.h"
 

@@ -1,8 +1,8 @@
 // The jobs file of `skyleaf batch`: CSV cells, ids, relative paths, and errors that name
 // file:line:column.
-#include "skyleaf/jobs_file.h"
+#include "skyleaf/batch/jobs_file.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // --shard K/N: the spec is checked, and the N shards partition the rows.
-#include "skyleaf/shard.h"
+#include "skyleaf/batch/shard.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <gtest/gtest.h>
 

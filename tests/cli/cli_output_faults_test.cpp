@@ -7,9 +7,9 @@
 // half-written file is left under a final name.
 #include "child_process.h"
 #include "cli_run.h"
-#include "skyleaf/exr.h"
-#include "skyleaf/lights_io.h"
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/report/exr.h"
+#include "skyleaf/sky/lights_io.h"
+#include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

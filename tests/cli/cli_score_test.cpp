@@ -2,7 +2,7 @@
 // with exit code 2 and no output.
 #include "cli_run.h"
 
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

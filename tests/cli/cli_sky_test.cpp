@@ -1,8 +1,9 @@
 // The CLI as a user meets it: exit codes, messages, and the files of `skyleaf sky`.
 #include "cli_run.h"
 
-#include "skyleaf/exr.h"
-#include "skyleaf/lights_io.h"
+#include "skyleaf/core/version.h"
+#include "skyleaf/report/exr.h"
+#include "skyleaf/sky/lights_io.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ TEST(CliSky, WritesEveryOutput) {
   EXPECT_LT(std::abs(j["relative_difference"].get<double>()), 1e-3);
   EXPECT_GT(j["energy"]["global_horizontal_j_m2"].get<double>(), 1e6);
   EXPECT_EQ(j["inputs"]["steps"], 28);
-  EXPECT_EQ(j["version"], SKYLEAF_VERSION);
+  EXPECT_EQ(j["version"], skyleaf_version());
 
   ExrMetadata meta;
   const FloatImage img = read_exr(out + "/sky_radiance.exr", &meta);

@@ -4,10 +4,10 @@
 // computed.
 #include "cli_run.h"
 
-#include "skyleaf/exr.h"
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/report/exr.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/trace/visibility.h"
 
 #include "scene_builder.h"
 #include "stability_checks.h"

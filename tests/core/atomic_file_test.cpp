@@ -1,10 +1,10 @@
 // Atomic writes when the disk refuses them: a write past RLIMIT_FSIZE (EFBIG, as on a
 // full disk) throws an IoError naming the file and the reason, leaves no temporary,
 // and leaves an older file of that name whole. And the output-directory check.
-#include "skyleaf/atomic_file.h"
+#include "skyleaf/core/atomic_file.h"
 
 #include "child_process.h"
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

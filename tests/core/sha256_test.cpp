@@ -1,7 +1,7 @@
 // SHA-256 against the FIPS 180-2 example vectors (Appendix B) and the empty string.
-#include "skyleaf/sha256.h"
+#include "skyleaf/core/sha256.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include "test_util.h"
 

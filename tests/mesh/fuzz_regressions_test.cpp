@@ -3,11 +3,11 @@
 // so they stay covered without clang: each file loads and is consistent, or is refused
 // with an InputError that names it (refused, when its name starts with reject_). Any
 // other exception is a failure.
-#include "../fuzz/lights_check.h"
-#include "../fuzz/mesh_check.h"
-#include "skyleaf/error.h"
-#include "skyleaf/lights_io.h"
-#include "skyleaf/mesh_io.h"
+#include "../../fuzz/lights_check.h"
+#include "../../fuzz/mesh_check.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/lights_io.h"
+#include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // every truncation of an ASCII PLY, and a 1 kB file declaring 10^8 vertices, which
 // must be refused without reserving gigabytes (checked under an address-space limit).
 // Each is an InputError naming the file and the element. mesh_io_test.cpp has the rest.
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // The procedural plants: determinism, counts and sizes, mesh validity (finite, non-
 // degenerate, consistent leaves, front faces up, stems closed and leaves open), the
 // canopy's triangle target, analytic leaf areas, and the bundled OBJ files.
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/plant_generator.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/mesh/plant_generator.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-#include "skyleaf/exr.h"
+#include "skyleaf/report/exr.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
 
 #include <gtest/gtest.h>
 

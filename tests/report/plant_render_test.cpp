@@ -1,9 +1,9 @@
-#include "skyleaf/plant_render.h"
+#include "skyleaf/report/plant_render.h"
 
-#include "skyleaf/colormap.h"
-#include "skyleaf/error.h"
-#include "skyleaf/mesh.h"
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <gtest/gtest.h>
 

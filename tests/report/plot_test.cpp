@@ -1,8 +1,8 @@
-#include "skyleaf/plot.h"
+#include "skyleaf/report/plot.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/colormap.h"
-#include "skyleaf/png_io.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/report/png_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <gtest/gtest.h>
 

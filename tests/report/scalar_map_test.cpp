@@ -1,10 +1,10 @@
-#include "skyleaf/scalar_map.h"
+#include "skyleaf/report/scalar_map.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/colormap.h"
-#include "skyleaf/error.h"
-#include "skyleaf/png_io.h"
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/report/png_io.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <gtest/gtest.h>
 

@@ -1,15 +1,15 @@
 // `skyleaf compare`: the baseline skies under each basis, a leaf that every sky must
 // score alike, the statistics on a hand-worked case, and the command line.
-#include "skyleaf/compare.h"
+#include "skyleaf/score/compare.h"
 
 #include "cli_run.h"
-#include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/compare_output.h"
-#include "skyleaf/discretize.h"
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/brute_force_occluder.h"
+#include "skyleaf/score/compare_output.h"
+#include "skyleaf/sky/discretize.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/visibility.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

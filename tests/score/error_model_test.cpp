@@ -1,8 +1,8 @@
 // The error model of --tolerance and its inverse, and `skyleaf score --tolerance`.
-#include "skyleaf/error_model.h"
+#include "skyleaf/score/error_model.h"
 
 #include "cli_run.h"
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

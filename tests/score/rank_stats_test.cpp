@@ -1,6 +1,6 @@
 // Rank statistics on cases small enough to work out by hand (the working is in the
 // comments), ties included.
-#include "skyleaf/rank_stats.h"
+#include "skyleaf/score/rank_stats.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // score_plant and its parts: one prepared plant traced under several skies and receiver
 // sets gives what score_plant gives for each alone.
-#include "skyleaf/score.h"
+#include "skyleaf/score/score.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

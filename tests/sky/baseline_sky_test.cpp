@@ -1,8 +1,8 @@
 // The baseline skies: N equal lights, the published turtles, their scaling to a
 // horizontal irradiance, and the names they are asked for by.
-#include "skyleaf/baseline_sky.h"
+#include "skyleaf/sky/baseline_sky.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "skyleaf/clear_sky.h"
+#include "skyleaf/sky/clear_sky.h"
 
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

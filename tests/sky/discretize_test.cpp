@@ -1,8 +1,8 @@
-#include "skyleaf/discretize.h"
+#include "skyleaf/sky/discretize.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/face_quadrature.h"
-#include "skyleaf/sky.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/face_quadrature.h"
+#include "skyleaf/sky/sky.h"
 
 #include <gtest/gtest.h>
 

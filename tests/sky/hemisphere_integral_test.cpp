@@ -1,6 +1,6 @@
-#include "skyleaf/hemisphere_integral.h"
+#include "skyleaf/sky/hemisphere_integral.h"
 
-#include "skyleaf/sky_model.h"
+#include "skyleaf/sky/sky_model.h"
 
 #include <gtest/gtest.h>
 

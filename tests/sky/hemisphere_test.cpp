@@ -1,4 +1,4 @@
-#include "skyleaf/hemisphere.h"
+#include "skyleaf/sky/hemisphere.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "skyleaf/lights_io.h"
+#include "skyleaf/sky/lights_io.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

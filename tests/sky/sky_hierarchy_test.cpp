@@ -1,9 +1,9 @@
-#include "skyleaf/sky_hierarchy.h"
+#include "skyleaf/sky/sky_hierarchy.h"
 
-#include "skyleaf/adaptive_study.h"
-#include "skyleaf/error.h"
-#include "skyleaf/hemisphere.h"
-#include "skyleaf/sky.h"
+#include "skyleaf/study/adaptive_study.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/hemisphere.h"
+#include "skyleaf/sky/sky.h"
 
 #include <gtest/gtest.h>
 
@@ -218,16 +218,15 @@ TEST(SkyHierarchy, DarkFacesAreLeftOutAndBadLightsRejected) {
   EXPECT_THROW(build_sky_hierarchy(lights, 100), InputError);
 }
 
-TEST(SkyHierarchy, FaceCountFromTheSkyFileOrTheIds) {
+TEST(SkyHierarchy, FaceCountDeclaredOrFromTheIds) {
   std::vector<Light> lights(1);
   lights[0].id = 17;
-  EXPECT_EQ(sky_face_count(lights, ""), 64);
-  EXPECT_EQ(sky_face_count(lights, "{\"p\": 4096}"), 4096);
-  EXPECT_EQ(sky_face_count(lights, "{\"other\": 1}"), 64);
-  EXPECT_THROW(sky_face_count(lights, "{\"p\": 16}"), InputError);   // id 17 is not a face of 16
-  EXPECT_THROW(sky_face_count(lights, "{\"p\": 100}"), InputError);  // not a light count
+  EXPECT_EQ(sky_face_count(lights, 0), 64);
+  EXPECT_EQ(sky_face_count(lights, 4096), 4096);
+  EXPECT_THROW(sky_face_count(lights, 16), InputError);   // id 17 is not a face of 16
+  EXPECT_THROW(sky_face_count(lights, 100), InputError);  // not a light count
   lights[0].id = 3;
-  EXPECT_EQ(sky_face_count(lights, ""), 4);
+  EXPECT_EQ(sky_face_count(lights, 0), 4);
 }
 
 }  // namespace

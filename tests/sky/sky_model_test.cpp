@@ -1,6 +1,6 @@
-#include "skyleaf/sky_model.h"
+#include "skyleaf/sky/sky_model.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <gtest/gtest.h>
 

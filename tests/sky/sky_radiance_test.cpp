@@ -1,4 +1,4 @@
-#include "skyleaf/sky_radiance.h"
+#include "skyleaf/sky/sky_radiance.h"
 
 #include <gtest/gtest.h>
 

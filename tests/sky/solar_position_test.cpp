@@ -1,7 +1,7 @@
-#include "skyleaf/solar_position.h"
+#include "skyleaf/sky/solar_position.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/math.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/math.h"
 
 #include <gtest/gtest.h>
 

@@ -2,13 +2,13 @@
 // one step and of 100 000 steps, and a sun 0.01° above, on and below the horizon. Every
 // result must be finite and agree with the Monte Carlo reference and with the analytic
 // answer where there is one.
-#include "skyleaf/error.h"
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/reference_flux.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/solar_position.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/study/reference_flux.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/sky/solar_position.h"
+#include "skyleaf/trace/visibility.h"
 
 #include "scene_builder.h"
 #include "stability_checks.h"

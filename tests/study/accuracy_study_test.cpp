@@ -1,8 +1,8 @@
-#include "skyleaf/accuracy_study.h"
+#include "skyleaf/study/accuracy_study.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
 #include "tiny_plant.h"
 

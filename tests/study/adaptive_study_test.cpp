@@ -1,8 +1,8 @@
-#include "skyleaf/adaptive_study.h"
+#include "skyleaf/study/adaptive_study.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/plant_generator.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/mesh/plant_generator.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
-#include "skyleaf/reference_flux.h"
+#include "skyleaf/study/reference_flux.h"
 
-#include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/error.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/brute_force_occluder.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/visibility.h"
 #include "scene_builder.h"
 #include "test_skies.h"
 

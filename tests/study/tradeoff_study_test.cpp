@@ -1,7 +1,7 @@
-#include "skyleaf/tradeoff_study.h"
+#include "skyleaf/study/tradeoff_study.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/tradeoff_output.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/study/tradeoff_output.h"
 #include "test_util.h"
 #include "tiny_plant.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Small meshes built in code for the tests: each add_* call appends one receiving leaf.
-#include "skyleaf/mesh.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <array>
 #include <cmath>

@@ -1,9 +1,9 @@
 #pragma once
 // Checks shared by the stability tests (docs/stability.md): every number a result holds
 // is finite, and a discretized per-leaf flux agrees with the Monte Carlo reference.
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/reference_flux.h"
-#include "skyleaf/sky.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/study/reference_flux.h"
+#include "skyleaf/sky/sky.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The skies the tests build, one line each: conditions for a fixed sun, an instant or a
 // span at Wageningen, and make_sky with a light count and a ground rule.
-#include "skyleaf/sky.h"
+#include "skyleaf/sky/sky.h"
 
 #include <optional>
 #include <string>

@@ -1,8 +1,8 @@
 #pragma once
 // A small plant for the study tests: cheap to score and to reference, with leaves
 // that shade each other.
-#include "skyleaf/mesh.h"
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
 
 #include <random>

@@ -1,12 +1,12 @@
-#include "skyleaf/adaptive_flux.h"
+#include "skyleaf/trace/adaptive_flux.h"
 
-#include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/adaptive_study.h"
-#include "skyleaf/error.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/plant_generator.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/brute_force_occluder.h"
+#include "skyleaf/study/adaptive_study.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/mesh/plant_generator.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>

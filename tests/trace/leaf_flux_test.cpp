@@ -1,11 +1,11 @@
-#include "skyleaf/leaf_flux.h"
+#include "skyleaf/trace/leaf_flux.h"
 
-#include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/error.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/triangle_samples.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/brute_force_occluder.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/triangle_samples.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <gtest/gtest.h>
 

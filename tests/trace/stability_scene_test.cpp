@@ -2,13 +2,13 @@
 // (issue 5, docs/stability.md): the finest sky p = 65536 with m = 16 sample points, and
 // leaves of 1 mm² in scenes 10 km from the origin. Every result must be finite and agree
 // with the Monte Carlo reference and with the analytic answer where there is one.
-#include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/plant_generator.h"
-#include "skyleaf/reference_flux.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/brute_force_occluder.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/mesh/plant_generator.h"
+#include "skyleaf/study/reference_flux.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/visibility.h"
 
 #include "scene_builder.h"
 #include "stability_checks.h"

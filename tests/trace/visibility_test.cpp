@@ -1,10 +1,10 @@
 // Embree back end against the double-precision brute force, plus the contract's corner
 // cases: t_far, origins on a surface, scenes far from the world origin, empty scenes,
 // and the Morton order that makes ray batches coherent.
-#include "skyleaf/brute_force_occluder.h"
-#include "skyleaf/error.h"
-#include "skyleaf/morton_order.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/brute_force_occluder.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/morton_order.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <gtest/gtest.h>
 #include <tbb/blocked_range.h>

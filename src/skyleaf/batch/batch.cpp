@@ -1,10 +1,10 @@
-#include "skyleaf/batch.h"
+#include "skyleaf/batch/batch.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/batch_manifest.h"
-#include "skyleaf/error.h"
-#include "skyleaf/merge_tables.h"
-#include "skyleaf/score_output.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/batch/batch_manifest.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/batch/merge_tables.h"
+#include "skyleaf/score/score_output.h"
 
 #include <nlohmann/json.hpp>
 

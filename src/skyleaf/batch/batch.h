@@ -4,9 +4,9 @@
 /// once (each distinct sky computed or read once; each plant loaded and its Embree scene
 /// built once for all of its rows), complete rows skipped on a rerun (batch_manifest.h)
 /// and bad rows recorded instead of stopping the run.
-#include "skyleaf/plant_render.h"
-#include "skyleaf/score.h"
-#include "skyleaf/sky_source.h"
+#include "skyleaf/report/plant_render.h"
+#include "skyleaf/score/score.h"
+#include "skyleaf/sky/sky_source.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,8 +1,8 @@
-#include "skyleaf/batch_manifest.h"
+#include "skyleaf/batch/batch_manifest.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
-#include "skyleaf/jobs_file.h"
+#include "skyleaf/batch/jobs_file.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <algorithm>
 #include <filesystem>

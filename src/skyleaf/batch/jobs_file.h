@@ -3,7 +3,7 @@
 /// data row. Column `plant` is required; `id` names a row (default "row<N>", N the
 /// 1-based data row); every other column is a scoring or sky option, which this file
 /// does not interpret (the CLI maps them to its flags). Empty cells mean "not given".
-#include "skyleaf/csv_reader.h"
+#include "skyleaf/core/csv_reader.h"
 
 #include <cstddef>
 #include <optional>

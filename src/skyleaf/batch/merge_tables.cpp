@@ -1,9 +1,9 @@
-#include "skyleaf/merge_tables.h"
+#include "skyleaf/batch/merge_tables.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/csv_format.h"
-#include "skyleaf/error.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/csv_format.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
 

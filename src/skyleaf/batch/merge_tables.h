@@ -4,7 +4,7 @@
 /// jobs-file order, columns `row,row_id` then those of the per-row leaves CSV, energy_j
 /// always present and empty where a row has none), OUT/failures.csv
 /// (`row_id,plant,reason`) and OUT/batch.json (counts and every row's status).
-#include "skyleaf/batch.h"
+#include "skyleaf/batch/batch.h"
 
 #include <cstddef>
 #include <string>

@@ -1,6 +1,6 @@
-#include "skyleaf/shard.h"
+#include "skyleaf/batch/shard.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 namespace skyleaf {
 namespace {

@@ -1,6 +1,6 @@
-#include "skyleaf/atomic_file.h"
+#include "skyleaf/core/atomic_file.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <fcntl.h>
 #include <unistd.h>

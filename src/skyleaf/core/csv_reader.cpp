@@ -1,6 +1,6 @@
-#include "skyleaf/csv_reader.h"
+#include "skyleaf/core/csv_reader.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <fstream>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 namespace skyleaf::detail {
 

@@ -1,6 +1,6 @@
-#include "skyleaf/morton_order.h"
+#include "skyleaf/core/morton_order.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -4,7 +4,7 @@
 /// so a chunk of a few thousand rays sharing one direction walks the same few BVH nodes
 /// and triangles, and stays in cache. Leaf triangles in file order are usually not
 /// ordered that way (an L-system or a scanner writes leaves in its own order).
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "skyleaf/peak_memory.h"
+#include "skyleaf/core/peak_memory.h"
 
 #include <sys/resource.h>
 

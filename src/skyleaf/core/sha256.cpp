@@ -1,6 +1,6 @@
-#include "skyleaf/sha256.h"
+#include "skyleaf/core/sha256.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,6 +1,6 @@
-#include "skyleaf/utc_time.h"
+#include "skyleaf/core/utc_time.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cmath>
 #include <cstdint>

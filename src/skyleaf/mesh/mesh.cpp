@@ -1,4 +1,4 @@
-#include "skyleaf/mesh.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <limits>
 

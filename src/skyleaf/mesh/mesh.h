@@ -1,7 +1,7 @@
 #pragma once
 /// A plant as skyleaf scores it: triangles in the ENU world frame (metres), each with
 /// the leaf (organ) it belongs to and the face of the input file it came from.
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <array>
 #include <cstdint>

@@ -1,7 +1,7 @@
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/mesh/mesh_io.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <algorithm>
 #include <cctype>

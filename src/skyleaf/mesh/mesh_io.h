@@ -5,7 +5,7 @@
 /// Every face of the file is accounted for: it is scored (split into triangles that keep
 /// its 0-based file face index) or it is skipped and counted with its reason in
 /// `MeshLoadReport`. Nothing is dropped silently.
-#include "skyleaf/mesh.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <cstddef>
 #include <string>

@@ -2,8 +2,8 @@
 // Internal to the mesh I/O files (mesh_io.cpp, obj_reader.cpp, ply_reader.cpp,
 // ply_writer.cpp, mesh_leaves.cpp, mesh_io_openmesh.cpp): the file as parsed, before
 // triangulation, and the steps between it and a Mesh. Not a public header.
-#include "skyleaf/mesh.h"
-#include "skyleaf/mesh_io.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/mesh/mesh_io.h"
 
 #include <array>
 #include <cstddef>

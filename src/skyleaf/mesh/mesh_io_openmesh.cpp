@@ -10,8 +10,8 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>

@@ -2,7 +2,7 @@
 // groups, PLY vertex colours) or, failing those, from connectivity. Connectivity treats
 // vertices at exactly equal positions as one (files often duplicate vertices along
 // seams), without changing the mesh.
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,8 +1,8 @@
 // Wavefront OBJ reader: v and f (v, v/vt, v//vn, v/vt/vn, negative relative indices,
 // polygons), g and o names, comments, CRLF and backslash continuation. Everything else
 // (vt, vn, usemtl, mtllib, s, ...) is read past; materials never define leaves.
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <cmath>
 #include <limits>

@@ -1,8 +1,8 @@
 // OBJ output: one group per leaf, so load_mesh reads the same leaves back.
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 namespace skyleaf {
 

@@ -1,9 +1,9 @@
 // Plant generator: the shared building blocks, mesh statistics and the benchmark canopy.
 // The single plants are in plant_generator_shapes.cpp.
-#include "skyleaf/plant_generator.h"
+#include "skyleaf/mesh/plant_generator.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/plant_generator_internal.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/plant_generator_internal.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 /// The same parameters give the same mesh bit for bit: the random numbers come from
 /// std::mt19937_64 with hand-written distributions (no <random> distributions), consumed
 /// in a fixed order. Invalid parameters throw InputError naming the field.
-#include "skyleaf/mesh.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <cstddef>
 #include <cstdint>

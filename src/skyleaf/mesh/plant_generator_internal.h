@@ -1,8 +1,8 @@
 #pragma once
 // Internal to the plant generator files (plant_generator.cpp, plant_generator_shrub.cpp):
 // the portable random numbers and the mesh-building primitives. Not a public header.
-#include "skyleaf/math.h"
-#include "skyleaf/mesh.h"
+#include "skyleaf/core/math.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <cstdint>
 #include <random>

@@ -1,7 +1,7 @@
 // Plant generator: the single plants (rosette, maize-like, shrub).
-#include "skyleaf/error.h"
-#include "skyleaf/plant_generator.h"
-#include "skyleaf/plant_generator_internal.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/plant_generator.h"
+#include "skyleaf/mesh/plant_generator_internal.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 // file size before anything is reserved, so a lying header cannot cause a huge
 // allocation, and every read is bounds-checked; data after the last declared element
 // is an error (a count too small), not silently dropped.
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <cmath>
 #include <cstring>

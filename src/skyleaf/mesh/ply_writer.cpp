@@ -1,8 +1,8 @@
 // Scored PLY output: the layout of mesh_io.h, which OpenMesh, plyfile and trimesh read.
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/mesh_io_internal.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <cstring>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "skyleaf/colormap.h"
+#include "skyleaf/report/colormap.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Colour maps for false-colour previews and charts: the perceptually uniform
 /// sequential maps viridis and magma, and a categorical palette for series.
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/rgb_image.h"
 
 namespace skyleaf {
 

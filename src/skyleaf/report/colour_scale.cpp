@@ -1,6 +1,6 @@
-#include "skyleaf/colour_scale.h"
+#include "skyleaf/report/colour_scale.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <algorithm>
 #include <cmath>

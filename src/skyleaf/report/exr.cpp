@@ -1,7 +1,7 @@
-#include "skyleaf/exr.h"
+#include "skyleaf/report/exr.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
 
 // OpenEXR's and Imath's headers are not -Wconversion clean; when they are found
 // through -I rather than -isystem (pkg-config), silence that for them alone.

@@ -1,7 +1,7 @@
 #pragma once
 /// OpenEXR output of float images (and input, for tests and tools). This is the
 /// only file of skyleaf that sees OpenEXR; everything else passes FloatImage.
-#include "skyleaf/float_image.h"
+#include "skyleaf/report/float_image.h"
 
 #include <string>
 #include <utility>

@@ -1,7 +1,7 @@
 #pragma once
 /// A plain in-memory float raster: the one image type the renderers produce and
 /// the EXR writer consumes. Row 0 is the top of the picture, x grows to the right.
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cstddef>
 #include <vector>

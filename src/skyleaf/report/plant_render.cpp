@@ -1,10 +1,10 @@
-#include "skyleaf/plant_render.h"
+#include "skyleaf/report/plant_render.h"
 
-#include "skyleaf/colormap.h"
-#include "skyleaf/colour_scale.h"
-#include "skyleaf/error.h"
-#include "skyleaf/math.h"
-#include "skyleaf/plot.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/report/colour_scale.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/math.h"
+#include "skyleaf/report/plot.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

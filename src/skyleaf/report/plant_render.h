@@ -2,8 +2,8 @@
 /// False-colour pictures of a plant: every triangle flat-coloured in viridis by
 /// a per-triangle value (the light it receives, say), lightly shaded so the shape
 /// reads, beside a labelled colour bar — so a person can look instead of read.
-#include "skyleaf/mesh.h"
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <limits>
 #include <string>

@@ -1,6 +1,6 @@
-#include "skyleaf/plot.h"
+#include "skyleaf/report/plot.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// A small 2-D chart renderer for reports: scatter and line series on linear or
 /// logarithmic axes, drawn into an RgbImage ready for write_png. Also the tick
 /// choosers it uses, which the scalar-map colour bar shares.
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <cstddef>
 #include <string>

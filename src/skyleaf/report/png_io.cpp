@@ -1,7 +1,7 @@
-#include "skyleaf/png_io.h"
+#include "skyleaf/report/png_io.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/error.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/error.h"
 
 #include <png.h>
 

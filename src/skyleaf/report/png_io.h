@@ -1,7 +1,7 @@
 #pragma once
 /// PNG output of 8-bit RGB images (and input, for tests and tools). This is the
 /// only file of skyleaf that sees libpng.
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <string>
 

@@ -1,6 +1,6 @@
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/rgb_image.h"
 
-#include "skyleaf/bitmap_font.h"
+#include "skyleaf/report/bitmap_font.h"
 
 #include <algorithm>
 #include <cmath>

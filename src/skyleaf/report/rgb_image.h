@@ -3,7 +3,7 @@
 /// renderers need: rectangles, lines, filled circles and bitmap text. Every
 /// primitive clips to the image, so callers may draw partly or wholly off-image.
 /// Coordinates are pixels, x to the right, y down, (0, 0) the top-left pixel.
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,9 +1,9 @@
-#include "skyleaf/scalar_map.h"
+#include "skyleaf/report/scalar_map.h"
 
-#include "skyleaf/colormap.h"
-#include "skyleaf/colour_scale.h"
-#include "skyleaf/error.h"
-#include "skyleaf/plot.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/report/colour_scale.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/report/plot.h"
 
 #include <algorithm>
 #include <cmath>

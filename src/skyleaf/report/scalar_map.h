@@ -2,8 +2,8 @@
 /// False-colour previews of a scalar field (an irradiance map, a sky-view
 /// factor, an error map): the field in viridis beside a labelled colour bar,
 /// ready for write_png.
-#include "skyleaf/float_image.h"
-#include "skyleaf/rgb_image.h"
+#include "skyleaf/report/float_image.h"
+#include "skyleaf/report/rgb_image.h"
 
 #include <cstdint>
 #include <limits>

@@ -1,9 +1,9 @@
-#include "skyleaf/compare.h"
+#include "skyleaf/score/compare.h"
 
-#include "skyleaf/discretize.h"
-#include "skyleaf/error.h"
-#include "skyleaf/rank_stats.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/sky/discretize.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/score/rank_stats.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <chrono>
 #include <cmath>

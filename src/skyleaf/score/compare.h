@@ -14,8 +14,8 @@
 /// - global: the baseline's lights carry the reference's diffuse and direct horizontal
 ///   irradiance together and the reference's ground light is kept: what a model that
 ///   lights leaves with the simplified sky alone, sun included, gets wrong.
-#include "skyleaf/baseline_sky.h"
-#include "skyleaf/score.h"
+#include "skyleaf/sky/baseline_sky.h"
+#include "skyleaf/score/score.h"
 
 #include <cstdint>
 #include <string>

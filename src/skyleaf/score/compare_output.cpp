@@ -1,13 +1,13 @@
-#include "skyleaf/compare_output.h"
+#include "skyleaf/score/compare_output.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/csv_format.h"
-#include "skyleaf/colormap.h"
-#include "skyleaf/error.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/plot.h"
-#include "skyleaf/png_io.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/csv_format.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/report/plot.h"
+#include "skyleaf/report/png_io.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
 

@@ -3,9 +3,9 @@
 /// OUT/<stem>.compare.csv (one row per leaf), OUT/<stem>.compare.json (per-baseline
 /// statistics), OUT/<stem>.compare.png (reference-vs-baseline scatter) and
 /// OUT/<stem>.compare.ply (the mesh with per-leaf relative differences per face).
-#include "skyleaf/compare.h"
-#include "skyleaf/rgb_image.h"
-#include "skyleaf/sky_source.h"
+#include "skyleaf/score/compare.h"
+#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/sky/sky_source.h"
 
 #include <string>
 #include <utility>

@@ -1,6 +1,6 @@
-#include "skyleaf/error_model.h"
+#include "skyleaf/score/error_model.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -20,8 +20,8 @@
 /// The error is the discretization's alone: the single upward ground light (model.md
 /// §6) costs more than that on leaves lit from below (docs/score_accuracy.md) and is
 /// not part of the estimate.
-#include "skyleaf/mesh.h"
-#include "skyleaf/sky.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/sky/sky.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "skyleaf/leaf_table.h"
+#include "skyleaf/score/leaf_table.h"
 
 #include <algorithm>
 #include <cstring>

@@ -1,8 +1,8 @@
 #pragma once
 /// Per-leaf sums of the per-triangle flux (a leaf's flux is the sum over its
 /// triangles, model.md §8), with the leaf's one-sided area.
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/mesh.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "skyleaf/rank_stats.h"
+#include "skyleaf/score/rank_stats.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
-#include "skyleaf/score.h"
+#include "skyleaf/score/score.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/sky_hierarchy.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/sky_hierarchy.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <chrono>
 #include <regex>
@@ -65,7 +65,7 @@ namespace {
 // The sky's face count p when refining (0 otherwise); InputError if --refine has too few faces.
 int check_refine(const ScoreOptions& options, const SkySource& sky) {
   if (!options.refine) return 0;
-  const int faces = sky_face_count(sky.lights, sky.summary_json);
+  const int faces = sky_face_count(sky.lights, sky.face_count);
   if (faces < 64)
     throw InputError("--refine needs a sky of p ≥ 64 faces to refine into (this sky has p = " + std::to_string(faces) + ")");
   validate(*options.refine, faces);

@@ -1,13 +1,13 @@
 #pragma once
 /// Scoring one plant: load the mesh, select receivers, build the Embree scene, cast
 /// the shadow rays and sum per leaf. What `skyleaf score` runs for each plant.
-#include "skyleaf/adaptive_flux.h"
-#include "skyleaf/error_model.h"
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/mesh_io.h"
-#include "skyleaf/sky_source.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/adaptive_flux.h"
+#include "skyleaf/score/error_model.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/sky/sky_source.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <memory>
 #include <optional>

@@ -1,11 +1,11 @@
-#include "skyleaf/score_output.h"
+#include "skyleaf/score/score_output.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/csv_format.h"
-#include "skyleaf/error.h"
-#include "skyleaf/peak_memory.h"
-#include "skyleaf/png_io.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/core/csv_format.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/peak_memory.h"
+#include "skyleaf/report/png_io.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,8 +2,8 @@
 /// The files of `skyleaf score` for one plant: OUT/<stem>.ply (the mesh with per-face
 /// results), OUT/<stem>.leaves.csv (one row per leaf), OUT/<stem>.summary.json, and
 /// optionally a false-colour PNG. Each is written atomically.
-#include "skyleaf/plant_render.h"
-#include "skyleaf/score.h"
+#include "skyleaf/report/plant_render.h"
+#include "skyleaf/score/score.h"
 
 #include <optional>
 #include <string>

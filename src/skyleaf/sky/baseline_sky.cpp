@@ -1,6 +1,6 @@
-#include "skyleaf/baseline_sky.h"
+#include "skyleaf/sky/baseline_sky.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <array>
 #include <cmath>

@@ -12,7 +12,7 @@
 ///   weights published in OpenAlea's CARIBU sources.
 ///
 /// Every baseline is scaled to a given diffuse horizontal irradiance, Σ E_k d_k·z.
-#include "skyleaf/light.h"
+#include "skyleaf/sky/light.h"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
-#include "skyleaf/discretize.h"
+#include "skyleaf/sky/discretize.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/face_quadrature.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/face_quadrature.h"
 
 #include <tbb/parallel_for.h>
 

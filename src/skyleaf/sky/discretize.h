@@ -1,9 +1,9 @@
 #pragma once
 /// Sky → parallel lights (model.md §5, §6; the paper's §4.2–4.3, eqs. 7 and 9).
-#include "skyleaf/hemisphere.h"
-#include "skyleaf/light.h"
-#include "skyleaf/sky_radiance.h"
-#include "skyleaf/sky_timeline.h"
+#include "skyleaf/sky/hemisphere.h"
+#include "skyleaf/sky/light.h"
+#include "skyleaf/sky/sky_radiance.h"
+#include "skyleaf/sky/sky_timeline.h"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "skyleaf/face_quadrature.h"
+#include "skyleaf/sky/face_quadrature.h"
 
 #include <cmath>
 

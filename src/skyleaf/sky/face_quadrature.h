@@ -6,7 +6,7 @@
 /// corners and mapped onto the sphere by central projection with its exact Jacobian
 /// dω = |a·(b×c)| / |P|³ dA. The rule is exact for a constant on the flat triangle, so
 /// the node weights of a piece sum to its solid angle within ~h⁶.
-#include "skyleaf/hemisphere.h"
+#include "skyleaf/sky/hemisphere.h"
 
 #include <vector>
 

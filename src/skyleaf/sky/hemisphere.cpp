@@ -1,6 +1,6 @@
-#include "skyleaf/hemisphere.h"
+#include "skyleaf/sky/hemisphere.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cmath>
 #include <cstdlib>

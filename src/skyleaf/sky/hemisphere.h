@@ -6,7 +6,7 @@
 ///
 /// Faces are stored level by level in hierarchy order: the children of face i of one
 /// level are faces 4i … 4i+3 of the next, so a light id names a face of the tree.
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "skyleaf/hemisphere_integral.h"
+#include "skyleaf/sky/hemisphere_integral.h"
 
 #include <algorithm>
 #include <array>

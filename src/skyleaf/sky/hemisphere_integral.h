@@ -4,7 +4,7 @@
 /// faces: a product Gauss–Legendre rule in (θ, φ − φ_sun), with panels graded
 /// geometrically toward the sun, where the sky models have their cusp (the
 /// indicatrix at γ = 0).
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <functional>
 

@@ -1,6 +1,6 @@
-#include "skyleaf/light.h"
+#include "skyleaf/sky/light.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 namespace skyleaf {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// A parallel light: the unit of every sky skyleaf hands to the visibility pass.
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <string>
 

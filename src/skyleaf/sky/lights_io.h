@@ -2,7 +2,7 @@
 /// The lights file, `lights.csv`: columns id,kind,dx,dy,dz,excitance_w_m2,solid_angle_sr,
 /// directions in the ENU world frame toward the light. Lines starting with `#` are
 /// comments; in relative mode one says the excitance column is in units of Lz.
-#include "skyleaf/light.h"
+#include "skyleaf/sky/light.h"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "skyleaf/sky.h"
+#include "skyleaf/sky/sky.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cmath>
 #include <sstream>

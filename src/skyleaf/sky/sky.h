@@ -1,10 +1,10 @@
 #pragma once
 /// A discretized sky: conditions in, parallel lights and their error budget out.
 /// This is what `skyleaf sky` computes and what plant scoring consumes.
-#include "skyleaf/discretize.h"
-#include "skyleaf/sky_conditions.h"
-#include "skyleaf/sky_radiance.h"
-#include "skyleaf/sky_timeline.h"
+#include "skyleaf/sky/discretize.h"
+#include "skyleaf/sky/sky_conditions.h"
+#include "skyleaf/sky/sky_radiance.h"
+#include "skyleaf/sky/sky_timeline.h"
 
 #include <vector>
 

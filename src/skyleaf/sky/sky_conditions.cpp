@@ -1,6 +1,6 @@
-#include "skyleaf/sky_conditions.h"
+#include "skyleaf/sky/sky_conditions.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cmath>
 #include <sstream>

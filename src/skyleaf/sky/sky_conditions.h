@@ -1,9 +1,9 @@
 #pragma once
 /// What a user asks of the sky: a place, a time (a fixed sun, an instant or a span),
 /// a radiance model and where the irradiance comes from.
-#include "skyleaf/clear_sky.h"
-#include "skyleaf/sky_model.h"
-#include "skyleaf/solar_position.h"
+#include "skyleaf/sky/clear_sky.h"
+#include "skyleaf/sky/sky_model.h"
+#include "skyleaf/sky/solar_position.h"
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
-#include "skyleaf/sky_hierarchy.h"
+#include "skyleaf/sky/sky_hierarchy.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/hemisphere.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/hemisphere.h"
 
 #include <nlohmann/json.hpp>
 
@@ -102,18 +102,13 @@ double unshadowed_irradiance(const SkyHierarchy& h, int level, uint32_t node, co
   return sum;
 }
 
-int sky_face_count(const std::vector<Light>& lights, const std::string& sky_json) {
+int sky_face_count(const std::vector<Light>& lights, int declared_p) {
   int largest_id = -1;
   for (const Light& l : lights)
     if (l.kind == LightKind::kSky) largest_id = std::max(largest_id, l.id);
-  int p = 0;
-  if (!sky_json.empty()) {
-    const nlohmann::json j = nlohmann::json::parse(sky_json, nullptr, false);
-    if (j.is_object() && j.contains("p") && j.at("p").is_number_integer()) {
-      p = j.at("p").get<int>();
-      if (!is_valid_light_count(p)) throw InputError("sky.json: p = " + std::to_string(p) + " is not 4^k, 4 … 65536");
-    }
-  }
+  int p = declared_p;
+  if (p != 0 && !is_valid_light_count(p))
+    throw InputError("sky p = " + std::to_string(p) + " is not 4^k, 4 … 65536");
   if (p == 0) {
     // Without the file's word, the smallest subdivision that holds every face id.
     p = 4;

@@ -20,7 +20,7 @@
 /// Invariants (tests/sky_hierarchy_test.cpp): per level, Σ M, Σ excitance_sum and
 /// Σ solid_angle_sr equal those of the fine lights; every fine direction lies within
 /// its ancestors' cones; the finest level holds the input lights unchanged.
-#include "skyleaf/light.h"
+#include "skyleaf/sky/light.h"
 
 #include <cstdint>
 #include <string>
@@ -73,9 +73,9 @@ CosineRange cosine_range(const SkyNode& node, const Vec3& n);
 /// nodes cut by the plane's horizon are opened. (W m⁻², or Lz·sr relative.)
 double unshadowed_irradiance(const SkyHierarchy& h, int level, uint32_t node, const Vec3& n);
 
-/// The face count p of a sky: the "p" of its sky.json text when given (sky_json may be
-/// empty), else the smallest valid count above every sky light id. Throws InputError if
-/// a sky light id is ≥ that p or the JSON's p is not a valid light count.
-int sky_face_count(const std::vector<Light>& lights, const std::string& sky_json);
+/// The face count p of a sky: declared_p when the sky declared one (> 0), else the
+/// smallest valid count above every sky light id. Throws InputError if a sky light id
+/// is ≥ that p or declared_p is not a valid light count.
+int sky_face_count(const std::vector<Light>& lights, int declared_p);
 
 }  // namespace skyleaf

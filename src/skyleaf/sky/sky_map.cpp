@@ -1,6 +1,6 @@
-#include "skyleaf/sky_map.h"
+#include "skyleaf/sky/sky_map.h"
 
-#include "skyleaf/hemisphere.h"
+#include "skyleaf/sky/hemisphere.h"
 
 #include <tbb/parallel_for.h>
 

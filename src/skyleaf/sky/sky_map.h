@@ -2,9 +2,9 @@
 /// Sky maps: angular fisheye images of the sky looking up, zenith at the centre,
 /// north up, east left, radius proportional to the zenith angle (horizon at the
 /// disc's edge). Pixels outside the disc hold 0 and are masked out.
-#include "skyleaf/float_image.h"
-#include "skyleaf/light.h"
-#include "skyleaf/sky_radiance.h"
+#include "skyleaf/report/float_image.h"
+#include "skyleaf/sky/light.h"
+#include "skyleaf/sky/sky_radiance.h"
 
 #include <cstdint>
 #include <optional>

@@ -5,7 +5,7 @@
 /// Every model has the form L/Lz = f(γ)·φ(θ) / (f(z0)·φ(0)) with θ the zenith angle of
 /// the sky point, z0 that of the sun and γ the angle between them: a gradation φ and an
 /// indicatrix f. Uniform and overcast have f ≡ 1.
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <string>
 #include <vector>

@@ -1,12 +1,12 @@
-#include "skyleaf/sky_output.h"
+#include "skyleaf/sky/sky_output.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/exr.h"
-#include "skyleaf/lights_io.h"
-#include "skyleaf/png_io.h"
-#include "skyleaf/scalar_map.h"
-#include "skyleaf/sky_map.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/report/exr.h"
+#include "skyleaf/sky/lights_io.h"
+#include "skyleaf/report/png_io.h"
+#include "skyleaf/report/scalar_map.h"
+#include "skyleaf/sky/sky_map.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <filesystem>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// The files of `skyleaf sky -o DIR`: lights.csv, sky.json, sky_radiance.exr,
 /// sky_lights.exr and their PNG previews. Each is written atomically.
-#include "skyleaf/sky.h"
+#include "skyleaf/sky/sky.h"
 
 #include <string>
 #include <vector>

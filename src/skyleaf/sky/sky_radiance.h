@@ -4,7 +4,7 @@
 ///   L̄(ω) = φ(θ) · Σ_i c_i · f(γ_i(ω)),   c_i = w_i · s_i / (f(z0_i) · φ(0)),
 /// with w_i the instant's share of the span and s_i its radiance scale (Lz, or the
 /// factor that makes the diffuse horizontal irradiance equal DHI).
-#include "skyleaf/sky_model.h"
+#include "skyleaf/sky/sky_model.h"
 
 #include <vector>
 

@@ -1,8 +1,9 @@
-#include "skyleaf/sky_source.h"
+#include "skyleaf/sky/sky_source.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/lights_io.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/hemisphere.h"
+#include "skyleaf/sky/lights_io.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
 
@@ -27,14 +28,24 @@ SkySource read_sky_directory(const std::string& dir) {
   std::ostringstream text;
   text << in.rdbuf();
   s.summary_json = text.str();
+  nlohmann::json j;
   try {
-    const nlohmann::json j = nlohmann::json::parse(s.summary_json);
-    const nlohmann::json& e = j.at("energy");
-    if (e.contains("seconds")) s.span_seconds = e.at("seconds").get<double>();
+    j = nlohmann::json::parse(s.summary_json);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(json_path + ": not valid JSON: " + e.what());
-  } catch (const nlohmann::json::exception&) {
-    // A relative sky or an instant has no span: no energy.
+  }
+  // A relative sky or an instant has no span (no energy); a sky.json without p leaves
+  // the face count to the light ids (sky_face_count).
+  if (j.contains("energy") && j.at("energy").contains("seconds")) {
+    const nlohmann::json& seconds = j.at("energy").at("seconds");
+    if (!seconds.is_number()) throw InputError(json_path + ": energy.seconds = " + seconds.dump() + " is not a number");
+    s.span_seconds = seconds.get<double>();
+  }
+  if (j.contains("p")) {
+    const nlohmann::json& p = j.at("p");
+    if (!p.is_number_integer() || !is_valid_light_count(p.get<int>()))
+      throw InputError(json_path + ": p = " + p.dump() + " is not a light count (4^k, 4 … 65536)");
+    s.face_count = p.get<int>();
   }
   return s;
 }
@@ -46,6 +57,7 @@ SkySource sky_source(const Sky& sky) {
   if (sky.conditions.timing == SunTiming::kSpan)
     s.span_seconds = sky.conditions.to.unix_seconds - sky.conditions.from.unix_seconds;
   s.origin = "inline";
+  s.face_count = sky.budget.faces;
   s.summary_json = sky_summary_json(sky);
   return s;
 }

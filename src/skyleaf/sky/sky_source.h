@@ -1,8 +1,8 @@
 #pragma once
 /// The sky a plant is scored under: lights read from a `skyleaf sky` directory, or a
 /// Sky computed inline from the same flags.
-#include "skyleaf/light.h"
-#include "skyleaf/sky.h"
+#include "skyleaf/sky/light.h"
+#include "skyleaf/sky/sky.h"
 
 #include <string>
 #include <vector>
@@ -13,6 +13,9 @@ struct SkySource {
   std::vector<Light> lights;
   bool relative = false;      ///< excitances in units of Lz
   double span_seconds = 0.0;  ///< length of the span the lights average (0: an instant)
+  /// The p of the subdivision the sky lights are faces of, as the sky declared it;
+  /// 0 where nobody said (a lights.csv without sky.json): see sky_face_count.
+  int face_count = 0;
   std::string origin;         ///< the directory read, or "inline"
   std::string summary_json;   ///< the sky's sky.json text (read or made), for the run summary
 };

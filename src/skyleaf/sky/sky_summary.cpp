@@ -1,6 +1,6 @@
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/sky/sky_summary.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <nlohmann/json.hpp>
 
@@ -122,8 +122,6 @@ json energy(const Sky& sky) {
 }
 
 }  // namespace
-
-const char* skyleaf_version() { return SKYLEAF_VERSION; }
 
 std::string sky_summary_json(const Sky& sky) {
   const SkyBudget& b = sky.budget;

@@ -1,7 +1,7 @@
-#include "skyleaf/sky_timeline.h"
+#include "skyleaf/sky/sky_timeline.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/hemisphere_integral.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/sky/hemisphere_integral.h"
 
 #include <tbb/parallel_for.h>
 

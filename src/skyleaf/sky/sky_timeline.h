@@ -1,8 +1,8 @@
 #pragma once
 /// The instants a sky is averaged over (model.md §7): sun position, share of the
 /// span, irradiances and the scale that turns the relative model into radiance.
-#include "skyleaf/sky_conditions.h"
-#include "skyleaf/sky_radiance.h"
+#include "skyleaf/sky/sky_conditions.h"
+#include "skyleaf/sky/sky_radiance.h"
 
 #include <vector>
 

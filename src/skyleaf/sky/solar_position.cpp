@@ -1,8 +1,8 @@
-#include "skyleaf/solar_position.h"
+#include "skyleaf/sky/solar_position.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/math.h"
-#include "skyleaf/spa_tables.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/math.h"
+#include "skyleaf/sky/spa_tables.h"
 
 #include <cmath>
 #include <cstddef>

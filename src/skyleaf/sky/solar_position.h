@@ -2,7 +2,7 @@
 /// Apparent topocentric sun position: the NREL Solar Position Algorithm
 /// (I. Reda, A. Andreas, "Solar position algorithm for solar radiation applications",
 /// Solar Energy 76 (2004) 577–589; NREL/TP-560-34302, rev. 2008).
-#include "skyleaf/utc_time.h"
+#include "skyleaf/core/utc_time.h"
 
 #include <limits>
 

@@ -1,9 +1,9 @@
-#include "skyleaf/accuracy_study.h"
+#include "skyleaf/study/accuracy_study.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/table_numbers.h"
-#include "skyleaf/triangle_samples.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/table_numbers.h"
+#include "skyleaf/trace/triangle_samples.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <algorithm>
 #include <chrono>

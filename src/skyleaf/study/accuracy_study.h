@@ -3,11 +3,11 @@
 /// every (p lights, m sample points) of a grid, each per-leaf flux compared with the
 /// Monte Carlo reference (reference_flux.h). docs/score_accuracy.md is its output
 /// (written by the disabled test AccuracyStudy.DISABLED_WriteScoreAccuracyTable).
-#include "skyleaf/leaf_table.h"
-#include "skyleaf/reference_flux.h"
-#include "skyleaf/score.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/score/leaf_table.h"
+#include "skyleaf/study/reference_flux.h"
+#include "skyleaf/score/score.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <cstdint>
 #include <string>

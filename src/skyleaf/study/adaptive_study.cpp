@@ -1,10 +1,10 @@
-#include "skyleaf/adaptive_study.h"
+#include "skyleaf/study/adaptive_study.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/table_numbers.h"
-#include "skyleaf/hemisphere.h"
-#include "skyleaf/plant_generator_internal.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/table_numbers.h"
+#include "skyleaf/sky/hemisphere.h"
+#include "skyleaf/mesh/plant_generator_internal.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <algorithm>
 #include <chrono>

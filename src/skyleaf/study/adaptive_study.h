@@ -5,8 +5,8 @@
 /// finest fixed p and with the Monte Carlo reference (reference_flux.h), with the rays
 /// and the wall time each needed. docs/adaptive.md is its output (written by the
 /// disabled test AdaptiveStudy.DISABLED_WriteAdaptiveTable).
-#include "skyleaf/accuracy_study.h"
-#include "skyleaf/adaptive_flux.h"
+#include "skyleaf/study/accuracy_study.h"
+#include "skyleaf/trace/adaptive_flux.h"
 
 #include <cstdint>
 #include <string>

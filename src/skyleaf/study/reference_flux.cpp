@@ -1,7 +1,7 @@
-#include "skyleaf/reference_flux.h"
+#include "skyleaf/study/reference_flux.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/flux_receivers.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/trace/flux_receivers.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -16,10 +16,10 @@
 /// independent of every discretization choice of model.md §5–§6.
 ///
 /// Units: W (irradiance W m⁻²), or Lz·sr·m² in relative mode, as FluxResult.
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/mesh.h"
-#include "skyleaf/sky.h"
-#include "skyleaf/visibility_query.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/sky/sky.h"
+#include "skyleaf/trace/visibility_query.h"
 
 #include <cstdint>
 #include <string>

@@ -1,11 +1,11 @@
-#include "skyleaf/tradeoff_output.h"
+#include "skyleaf/study/tradeoff_output.h"
 
-#include "skyleaf/atomic_file.h"
-#include "skyleaf/colormap.h"
-#include "skyleaf/csv_format.h"
-#include "skyleaf/plot.h"
-#include "skyleaf/png_io.h"
-#include "skyleaf/sky_summary.h"
+#include "skyleaf/core/atomic_file.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/core/csv_format.h"
+#include "skyleaf/report/plot.h"
+#include "skyleaf/report/png_io.h"
+#include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
 

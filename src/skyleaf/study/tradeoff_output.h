@@ -3,8 +3,8 @@
 /// Markdown report, a JSON summary and a PNG of error against time (median, p95 and
 /// total canopy error, one panel each) with the Pareto fronts marked and the
 /// baselines as points of their own.
-#include "skyleaf/rgb_image.h"
-#include "skyleaf/tradeoff_study.h"
+#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/study/tradeoff_study.h"
 
 #include <string>
 #include <vector>

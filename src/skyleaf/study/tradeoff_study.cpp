@@ -1,9 +1,9 @@
-#include "skyleaf/tradeoff_study.h"
+#include "skyleaf/study/tradeoff_study.h"
 
-#include "skyleaf/compare.h"
-#include "skyleaf/error.h"
-#include "skyleaf/triangle_samples.h"
-#include "skyleaf/visibility.h"
+#include "skyleaf/score/compare.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/trace/triangle_samples.h"
+#include "skyleaf/trace/visibility.h"
 
 #include <algorithm>
 #include <chrono>

@@ -13,9 +13,9 @@
 /// evaluates the diffuse radiance averaged over `reference_diffuse_steps` instants:
 /// the time-averaging error of the diffuse sky is ~1e-5 at n = 100
 /// (docs/sky_accuracy.md), far below the reference's own standard error.
-#include "skyleaf/accuracy_study.h"
-#include "skyleaf/score.h"
-#include "skyleaf/sky.h"
+#include "skyleaf/study/accuracy_study.h"
+#include "skyleaf/score/score.h"
+#include "skyleaf/sky/sky.h"
 
 #include <cstdint>
 #include <string>

@@ -1,10 +1,10 @@
-#include "skyleaf/adaptive_flux.h"
+#include "skyleaf/trace/adaptive_flux.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/flux_receivers.h"
-#include "skyleaf/hemisphere.h"
-#include "skyleaf/sky_hierarchy.h"
-#include "skyleaf/triangle_samples.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/trace/flux_receivers.h"
+#include "skyleaf/sky/hemisphere.h"
+#include "skyleaf/sky/sky_hierarchy.h"
+#include "skyleaf/trace/triangle_samples.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>

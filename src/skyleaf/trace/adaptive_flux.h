@@ -34,10 +34,10 @@
 /// level, one VisibilityQuery call per (chunk, face) with every origin of the chunk that
 /// needs that face. Chunks run in parallel (TBB); each triangle's sums are formed in a
 /// fixed order from its own rays, so the result does not depend on the thread count.
-#include "skyleaf/leaf_flux.h"
-#include "skyleaf/light.h"
-#include "skyleaf/mesh.h"
-#include "skyleaf/visibility_query.h"
+#include "skyleaf/trace/leaf_flux.h"
+#include "skyleaf/sky/light.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/visibility_query.h"
 
 #include <cstdint>
 #include <vector>

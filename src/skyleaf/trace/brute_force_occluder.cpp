@@ -1,6 +1,6 @@
-#include "skyleaf/brute_force_occluder.h"
+#include "skyleaf/trace/brute_force_occluder.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cmath>
 #include <string>

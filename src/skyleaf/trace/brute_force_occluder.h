@@ -2,8 +2,8 @@
 /// Reference occlusion back end: every ray against every triangle, in double precision.
 /// Slow (O(rays × triangles)) and simple enough to trust; the tests check Embree
 /// against it and it serves as an independent answer for small scenes.
-#include "skyleaf/mesh.h"
-#include "skyleaf/visibility_query.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/visibility_query.h"
 
 #include <vector>
 

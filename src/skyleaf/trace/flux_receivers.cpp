@@ -1,7 +1,7 @@
-#include "skyleaf/flux_receivers.h"
+#include "skyleaf/trace/flux_receivers.h"
 
-#include "skyleaf/morton_order.h"
-#include "skyleaf/triangle_samples.h"
+#include "skyleaf/core/morton_order.h"
+#include "skyleaf/trace/triangle_samples.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// The receiver triangles of a flux pass and the shadow-ray geometry every pass shares
 /// (leaf_flux.h, adaptive_flux.h): one definition, so a fixed-p and an adaptive pass
 /// cast bit-identical rays toward the same light.
-#include "skyleaf/mesh.h"
+#include "skyleaf/mesh/mesh.h"
 
 #include <cstdint>
 #include <vector>

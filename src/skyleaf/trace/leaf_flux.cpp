@@ -1,8 +1,8 @@
-#include "skyleaf/leaf_flux.h"
+#include "skyleaf/trace/leaf_flux.h"
 
-#include "skyleaf/error.h"
-#include "skyleaf/flux_receivers.h"
-#include "skyleaf/triangle_samples.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/trace/flux_receivers.h"
+#include "skyleaf/trace/triangle_samples.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>

@@ -5,9 +5,9 @@
 ///
 /// The integrator never sees Embree: it takes any VisibilityQuery, so tests can run
 /// it on a brute-force occluder.
-#include "skyleaf/light.h"
-#include "skyleaf/mesh.h"
-#include "skyleaf/visibility_query.h"
+#include "skyleaf/sky/light.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/visibility_query.h"
 
 #include <cstdint>
 #include <functional>

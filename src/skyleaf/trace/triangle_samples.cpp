@@ -1,6 +1,6 @@
-#include "skyleaf/triangle_samples.h"
+#include "skyleaf/trace/triangle_samples.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Sample points on a triangle for the visibility pass (model.md §8: V_jk is the
 /// fraction of a triangle's sample points from which a shadow ray escapes).
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
-#include "skyleaf/visibility.h"
+#include "skyleaf/trace/visibility.h"
 
-#include "skyleaf/error.h"
+#include "skyleaf/core/error.h"
 
 #include <embree3/rtcore.h>
 

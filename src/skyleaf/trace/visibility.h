@@ -2,8 +2,8 @@
 /// The Embree 3 ray-casting back end: a BVH over every triangle of a plant, answering
 /// batched shadow-ray (occlusion) queries. Embree itself stays inside visibility.cpp;
 /// this header only names the options and the RAII owner.
-#include "skyleaf/mesh.h"
-#include "skyleaf/visibility_query.h"
+#include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/visibility_query.h"
 
 #include <cstddef>
 #include <memory>

@@ -2,7 +2,7 @@
 /// The one question the light integrator asks a ray-casting back end: which of these
 /// shadow segments are blocked by the plant? Kept free of any ray-tracing library so
 /// the integrator and the tests compile without Embree.
-#include "skyleaf/math.h"
+#include "skyleaf/core/math.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,0 +1,1 @@
+skyleaf_layer(core PUBLIC glm::glm TBB::tbb)

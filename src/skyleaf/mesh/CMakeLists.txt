@@ -1,0 +1,1 @@
+skyleaf_layer(mesh PUBLIC skyleaf_core PRIVATE OpenMeshCore)

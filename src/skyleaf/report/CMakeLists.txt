@@ -1,0 +1,1 @@
+skyleaf_layer(report PUBLIC skyleaf_mesh PRIVATE OpenEXR::OpenEXR PNG::PNG)

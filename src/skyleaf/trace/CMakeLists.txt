@@ -1,0 +1,1 @@
+skyleaf_layer(trace PUBLIC skyleaf_sky PRIVATE embree)
