@@ -30,6 +30,18 @@ find_package(Threads REQUIRED)
 add_subdirectory(src)
 add_subdirectory(apps)
 
+# cmake --install PREFIX: the library, its headers and a CMake package, so that a C++
+# project writes find_package(skyleaf) and links skyleaf::skyleaf (tests/consumer/).
+include(CMakePackageConfigHelpers)
+set(SKYLEAF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/skyleaf)
+install(EXPORT skyleafTargets NAMESPACE skyleaf:: DESTINATION ${SKYLEAF_CMAKE_DIR})
+configure_package_config_file(cmake/skyleafConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/skyleafConfig.cmake INSTALL_DESTINATION ${SKYLEAF_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/skyleafConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/skyleafConfig.cmake ${PROJECT_BINARY_DIR}/skyleafConfigVersion.cmake
+  DESTINATION ${SKYLEAF_CMAKE_DIR})
+
 if(SKYLEAF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

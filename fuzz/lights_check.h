@@ -1,6 +1,6 @@
 #pragma once
 // Invariants of a successfully parsed lights file: the harness aborts on a violation,
-// tests/fuzz_regressions_test.cpp expects none.
+// tests/mesh/fuzz_regressions_test.cpp expects none.
 #include "skyleaf/sky/lights_io.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // Invariants of a successfully loaded mesh: the OBJ and PLY harnesses abort on a
-// violation, tests/fuzz_regressions_test.cpp expects none.
+// violation, tests/mesh/fuzz_regressions_test.cpp expects none.
 #include "skyleaf/mesh/mesh_io.h"
 
 #include <cmath>

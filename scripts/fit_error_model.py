@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fits the error model of `skyleaf score --tolerance` (src/skyleaf/error_model.h) to
+"""Fits the error model of `skyleaf score --tolerance` (src/skyleaf/score/error_model.h) to
 the studies of scripts/speed_accuracy.sh and prints the coefficients (C++ and Markdown).
 
     e_q = f_d · a_q · (p/16)^-α_q  +  f_s · b_q · (n/100)^-β_q  +  g_q · (m·T/100)^-γ_q
@@ -79,7 +79,7 @@ for q in ("median", "p95"):
     b, beta = fit(pts, 1.0)
     out[q] = dict(a=a, alpha=alpha, b=b, beta=beta, g=g, gamma=gamma, n=(n_diffuse, len(pts), n_samples))
 
-print("// C++ (src/skyleaf/error_model.cpp)")
+print("// C++ (src/skyleaf/score/error_model.cpp)")
 for q in ("median", "p95"):
     o = out[q]
     print(f"    m.diffuse_{q} = {{{o['a']:.4g}, {o['alpha']:.4g}}};")

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes tests/data/spa_reference.csv: sun positions from pvlib's independent SPA port.
 
-The C++ test (tests/solar_position_test.cpp) recomputes every row with skyleaf::solar_position
+The C++ test (tests/sky/solar_position_test.cpp) recomputes every row with skyleaf::solar_position
 and requires agreement to 0.01 degrees. Each row carries everything the C++ call needs, so the
 two sides use identical inputs: UTC time, site, pressure, temperature, delta T, and SPA's
 default horizon refraction of 0.5667 degrees.

@@ -14,3 +14,12 @@ target_compile_definitions(skyleaf_tests PRIVATE
   SKYLEAF_BINARY="$<TARGET_FILE:skyleaf_app>")
 add_dependencies(skyleaf_tests skyleaf_app)
 gtest_discover_tests(skyleaf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The installed package as a user sees it. Not under the sanitizers: their flags belong
+# to this build, not to the installed library's interface.
+if(NOT SKYLEAF_SANITIZE)
+  add_test(NAME Consumer.InstalledPackage COMMAND ${CMAKE_COMMAND}
+    -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 600)
+endif()
