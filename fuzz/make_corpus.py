@@ -104,3 +104,26 @@ put("lights", "relative_crlf.csv",
      rows).replace("\n", "\r\n"))
 put("lights", "header_only.csv", header)
 put("lights", "one_sun.csv", header + "7,sun,0,0.6,0.8,1000,6.7993e-05\n")
+# ------------------------------------------------------------------ EPW
+epw_header = ("LOCATION,Testville,ST,XYZ,TMY3,123456,41.98,-87.92,-6.0,201.0\n"
+              "DESIGN CONDITIONS,0\nTYPICAL/EXTREME PERIODS,0\nGROUND TEMPERATURES,0\n"
+              "HOLIDAYS/DAYLIGHT SAVINGS,No,0,0,0\nCOMMENTS 1,a \"stray quote\nCOMMENTS 2,\n")
+
+
+def epw_row(y, m, d, h, ghi, dni, dhi):
+    return (f"{y},{m},{d},{h},0,?9?9,-12.2,-16.1,73,99500,0,0,218,{ghi},{dni},{dhi},"
+            "0,0,0,0,270,2.6,9,9,24.1,2740,9,999999999,40,0.0000,0,88,999.000,999.0,99.0\n")
+
+
+def epw_day(y, m, d, peak):
+    return "".join(epw_row(y, m, d, h, *((peak, 2 * peak, peak // 3) if 8 <= h <= 16 else (0, 0, 0)))
+                   for h in range(1, 25))
+
+
+put("epw", "one_day.epw", epw_header + "DATA PERIODS,1,1,Data,Sunday, 6/21, 6/21\n" + epw_day(2001, 6, 21, 600))
+put("epw", "typical_year_join.epw", epw_header + "DATA PERIODS,1,1,Data,Sunday, 1/31, 2/ 1\n" +
+    epw_day(1986, 1, 31, 200) + epw_day(1977, 2, 1, 250))
+put("epw", "leap_day_left_out_crlf.epw", (epw_header + "DATA PERIODS,1,1,Data,Sunday, 2/28, 3/ 1\n" +
+    epw_day(1980, 2, 28, 300) + epw_day(1980, 3, 1, 320)).replace("\n", "\r\n"))
+put("epw", "year_end.epw", epw_header + "DATA PERIODS,1,1,Data,Sunday, 12/31, 1/ 1\n" +
+    epw_day(2001, 12, 31, 100) + epw_day(2002, 1, 1, 120))

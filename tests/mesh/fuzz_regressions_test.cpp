@@ -5,6 +5,7 @@
 // other exception is a failure.
 #include "../../fuzz/lights_check.h"
 #include "../../fuzz/mesh_check.h"
+#include "../../fuzz/weather_check.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/sky/lights_io.h"
 #include "skyleaf/mesh/mesh_io.h"
@@ -56,6 +57,7 @@ bool expect_clean(const std::string& path, const std::function<std::string()>& c
 bool clean(const std::string& target, const std::string& path) {
   if (target == "lights")
     return expect_clean(path, [&] { return fuzz::lights_inconsistency(read_lights_csv(path), path); });
+  if (target == "epw") return expect_clean(path, [&] { return fuzz::weather_inconsistency(read_epw(path)); });
   return expect_clean(path, [&] {
     MeshLoadReport report;
     const Mesh mesh = load_mesh(path, MeshLoadOptions{}, &report);
@@ -65,7 +67,7 @@ bool clean(const std::string& target, const std::string& path) {
 
 TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
   std::size_t files = 0;
-  for (const char* target : {"obj", "ply", "lights"})
+  for (const char* target : {"obj", "ply", "lights", "epw"})
     for (const std::string& path : files_in(kRegressions / target)) {
       const bool accepted = clean(target, path);
       // A file named reject_* was once accepted or crashed where it must be refused.
@@ -80,7 +82,7 @@ TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
 TEST(FuzzRegressions, EverySeedIsAcceptedAsValid) {
   // The seeds are valid files by construction (fuzz/make_corpus.py): a seed the readers
   // refuse means a reader or a seed changed.
-  for (const char* target : {"obj", "ply", "lights"}) {
+  for (const char* target : {"obj", "ply", "lights", "epw"}) {
     const auto seeds = files_in(kSeeds / target);
     EXPECT_GE(seeds.size(), 4u) << target;
     for (const std::string& path : seeds) EXPECT_TRUE(clean(target, path)) << path << " was refused";

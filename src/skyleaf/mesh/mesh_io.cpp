@@ -40,26 +40,6 @@ void fail(const std::string& path, std::size_t line, const std::string& what) {
   throw InputError(path + ":" + std::to_string(line) + ": " + what);
 }
 
-bool parse_double(std::string_view token, double& value) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) return false;
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  // Out of range (1e999) is reported as a non-finite coordinate by the callers.
-  if (ec == std::errc::result_out_of_range && end == token.data() + token.size()) {
-    value = token.front() == '-' ? -std::numeric_limits<double>::infinity()
-                                 : std::numeric_limits<double>::infinity();
-    return true;
-  }
-  return ec == std::errc() && end == token.data() + token.size();
-}
-
-bool parse_int(std::string_view token, int64_t& value) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) return false;
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && end == token.data() + token.size();
-}
-
 void append_number(std::string& out, double value, int significant_digits) {
   char buf[40];
   // to_chars, unlike printf, ignores the locale: always a '.' decimal point.

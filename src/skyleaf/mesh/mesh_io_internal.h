@@ -2,6 +2,7 @@
 // Internal to the mesh I/O files (mesh_io.cpp, obj_reader.cpp, ply_reader.cpp,
 // ply_writer.cpp, mesh_leaves.cpp, mesh_io_openmesh.cpp): the file as parsed, before
 // triangulation, and the steps between it and a Mesh. Not a public header.
+#include "skyleaf/core/number_text.h"
 #include "skyleaf/mesh/mesh.h"
 #include "skyleaf/mesh/mesh_io.h"
 
@@ -61,10 +62,6 @@ struct Triangles {
 /// the labels in `raw`; fills mesh.leaves, mesh.triangle_leaf and the leaf fields of
 /// `report`. Positions are those of `raw` (any frame: only equality matters).
 void assign_leaves(const RawMesh& raw, Mesh& mesh, MeshLoadReport& report);
-
-/// Parses a decimal number the whole of `token` spells (leading '+' allowed). False if not.
-bool parse_double(std::string_view token, double& value);
-bool parse_int(std::string_view token, int64_t& value);
 
 /// Appends `value` with that many significant digits (%g style, locale-free).
 void append_number(std::string& out, double value, int significant_digits);

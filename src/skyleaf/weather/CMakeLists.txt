@@ -1,0 +1,1 @@
+skyleaf_layer(weather PUBLIC skyleaf_sky)
