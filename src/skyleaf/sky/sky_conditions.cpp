@@ -51,6 +51,9 @@ void validate(const SkyConditions& c) {
               "--steps " + std::to_string(c.steps) + " is outside [1, " + std::to_string(kMaxTimeSteps) + "]");
       require(!c.dhi_w_m2 && !c.dni_w_m2,
               "--dhi/--dni describe one instant; a span takes its irradiance from the clear-sky model");
+      require(c.model.kind != SkyKind::kPerez,
+              "--model perez makes the sky of one instant from its irradiances (--at or a fixed sun, with "
+              "--dhi/--dni or the clear-sky model); a span of Perez skies needs weather, one sky per step");
       break;
   }
   for (const auto& [name, value] : {std::pair{"--dhi", c.dhi_w_m2}, std::pair{"--dni", c.dni_w_m2}})
@@ -59,6 +62,8 @@ void validate(const SkyConditions& c) {
               std::string(name) + " " + num(*value) + " W/m2 is outside [0, 2000]");
   require(!c.relative || (!c.dhi_w_m2 && !c.dni_w_m2),
           "--relative (Lz = 1, no sun disk) takes no --dhi/--dni");
+  require(!c.relative || c.model.kind != SkyKind::kPerez,
+          "--relative (Lz = 1) does not apply to --model perez, whose shape depends on absolute DHI and DNI");
   const BirdAtmosphere& b = c.clear_sky;
   require(b.aod_380nm >= 0.0 && b.aod_380nm <= 5.0 && b.aod_500nm >= 0.0 && b.aod_500nm <= 5.0,
           "aerosol optical depth outside [0, 5]");

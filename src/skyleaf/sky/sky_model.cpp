@@ -2,6 +2,7 @@
 
 #include "skyleaf/core/error.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 
@@ -48,6 +49,7 @@ std::string SkyModel::name() const {
     case SkyKind::kPaperClear: return "paper-clear";
     case SkyKind::kPaperOvercast: return "paper-overcast";
     case SkyKind::kCie: return "cie:" + std::to_string(cie_type);
+    case SkyKind::kPerez: return "perez";
   }
   return "?";
 }
@@ -64,6 +66,10 @@ double SkyModel::gradation(double cos_theta) const {
       const CieCoefficients& k = kCie[static_cast<std::size_t>(cie_type - 1)];
       return c > 0.0 ? 1.0 + k.a * std::exp(k.b / c) : 1.0;  // every b < 0
     }
+    case SkyKind::kPerez:
+      // Some bins fit b > 0, which grows without bound at the horizon: cos θ is held
+      // ≥ 0.01 (θ ≤ 89.4°). Negative radiance, which the fits allow, is held at 0.
+      return std::max(0.0, 1.0 + perez.a * std::exp(perez.b / std::max(c, 0.01)));
   }
   return 1.0;
 }
@@ -79,12 +85,16 @@ double SkyModel::indicatrix(double gamma_rad, double cg) const {
       if (k.c == 0.0) return 1.0 + k.e * cg * cg;
       return 1.0 + k.c * (std::exp(k.d * gamma_rad) - kCieExpHalfPi[i]) + k.e * cg * cg;
     }
+    case SkyKind::kPerez: return std::max(0.0, 1.0 + perez.c * std::exp(perez.d * gamma_rad) + perez.e * cg * cg);
   }
   return 1.0;
 }
 
 double SkyModel::zenith_normalisation(const Vec3& sun) const {
-  return indicatrix(safe_acos(sun.z)) * gradation(1.0);
+  const double zenith = indicatrix(safe_acos(sun.z)) * gradation(1.0);
+  // A Perez sky may be dark at the zenith; it is scaled to DHI, not to Lz, anyway.
+  if (kind == SkyKind::kPerez && !(zenith > 0.0)) return 1.0;
+  return zenith;
 }
 
 double SkyModel::relative_radiance(const Vec3& sky, const Vec3& sun) const {
@@ -100,6 +110,7 @@ SkyModel parse_sky_model(const std::string& text) {
   if (text == "paper-overcast" || text == "overcast") return {SkyKind::kPaperOvercast, 0};
   if (text == "cie-clear") return {SkyKind::kCie, 12};
   if (text == "cie-overcast") return {SkyKind::kCie, 1};
+  if (text == "perez") return {SkyKind::kPerez, 0};
   if (text.rfind("cie:", 0) == 0) {
     const std::string digits = text.substr(4);
     char* end = nullptr;
@@ -114,7 +125,7 @@ SkyModel parse_sky_model(const std::string& text) {
 
 std::vector<std::string> sky_model_names() {
   return {"uniform", "paper-clear", "clear", "paper-overcast", "overcast",
-          "cie-clear", "cie-overcast", "cie:1 … cie:15"};
+          "cie-clear", "cie-overcast", "cie:1 … cie:15", "perez"};
 }
 
 }  // namespace skyleaf

@@ -6,6 +6,7 @@
 /// the sky point, z0 that of the sun and γ the angle between them: a gradation φ and an
 /// indicatrix f. Uniform and overcast have f ≡ 1.
 #include "skyleaf/core/math.h"
+#include "skyleaf/sky/perez_sky.h"
 
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ enum class SkyKind {
   kPaperClear,     ///< The paper's eq. 4 (CIE 1973 clear sky), literal constants.
   kPaperOvercast,  ///< L = Lz (1 + 2 cos θ) / 3 (Moon & Spencer, the paper's §4.1).
   kCie,            ///< CIE S 011/E:2003 standard general sky, types 1..15.
+  /// Perez et al. 1993 all-weather sky (perez_sky.h): its coefficients come from each
+  /// instant's DHI, DNI and sun, so one model serves one instant.
+  kPerez,
 };
 
 /// Parameters of one CIE standard general sky (CIE S 011/E:2003, ISO 15469:2004,
@@ -34,11 +38,16 @@ const CieCoefficients& cie_coefficients(int type);
 struct SkyModel {
   SkyKind kind = SkyKind::kCie;
   int cie_type = 12;
+  /// kPerez: the coefficients of the instant (all zero, a uniform sky, until resolved
+  /// by the sky's time line).
+  PerezSky perez{};
 
-  /// The canonical name: "uniform", "paper-clear", "paper-overcast", "cie:N".
+  /// The canonical name: "uniform", "paper-clear", "paper-overcast", "cie:N", "perez".
   std::string name() const;
   /// Whether the distribution depends on the sun (has an indicatrix).
-  bool depends_on_sun() const { return kind == SkyKind::kPaperClear || kind == SkyKind::kCie; }
+  bool depends_on_sun() const {
+    return kind == SkyKind::kPaperClear || kind == SkyKind::kCie || kind == SkyKind::kPerez;
+  }
 
   /// Gradation φ(θ) from cos θ; cos θ is clamped to [0, 1] so the horizon stays finite.
   double gradation(double cos_theta) const;
@@ -54,7 +63,8 @@ struct SkyModel {
 };
 
 /// Parses "uniform", "paper-clear" (alias "clear"), "paper-overcast" (alias
-/// "overcast"), "cie:1" … "cie:15", "cie-clear" (= cie:12), "cie-overcast" (= cie:1).
+/// "overcast"), "cie:1" … "cie:15", "cie-clear" (= cie:12), "cie-overcast" (= cie:1),
+/// "perez".
 /// Throws InputError listing the valid names.
 SkyModel parse_sky_model(const std::string& text);
 

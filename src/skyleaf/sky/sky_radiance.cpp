@@ -1,5 +1,7 @@
 #include "skyleaf/sky/sky_radiance.h"
 
+#include <algorithm>
+
 namespace skyleaf {
 
 namespace {
@@ -18,6 +20,11 @@ SkyRadiance::SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& term
     if (model.kind == SkyKind::kPaperClear) {
       constant_ = 0.91;
       cos2_ = 0.45;
+    } else if (model.kind == SkyKind::kPerez) {
+      d = model.perez.d;
+      c = model.perez.c;
+      constant_ = 1.0;
+      cos2_ = model.perez.e;
     } else {
       const CieCoefficients& k = cie_coefficients(model.cie_type);
       d = k.d;
@@ -65,7 +72,8 @@ double SkyRadiance::indicatrix(double cos_gamma) const {
   const std::size_t i = std::min(static_cast<std::size_t>(x), static_cast<std::size_t>(kTableSize - 2));
   const double w = x - static_cast<double>(i);
   const double* g = sharp_.data() + (near ? 0 : kTableSize);
-  return constant_ + (1.0 - w) * g[i] + w * g[i + 1] + cos2_ * cg * cg;
+  // Held at 0 as SkyModel::indicatrix is: only a Perez fit ever goes below.
+  return std::max(0.0, constant_ + (1.0 - w) * g[i] + w * g[i + 1] + cos2_ * cg * cg);
 }
 
 }  // namespace skyleaf

@@ -150,6 +150,12 @@ std::string sky_summary_json(const Sky& sky) {
   j["global_horizontal_irradiance"] = b.global_horizontal;
   j["ground_excitance"] = b.ground_excitance;
   j["sun_path"] = sun_path(sky);
+  for (const SkyInstant& s : sky.instants)
+    if (s.perez)
+      j["perez"] = {{"clearness_epsilon", s.perez->clearness}, {"brightness_delta", s.perez->brightness},
+                    {"bin", s.perez->bin}, {"a", s.perez->a}, {"b", s.perez->b}, {"c", s.perez->c},
+                    {"d", s.perez->d}, {"e", s.perez->e},
+                    {"reference", "Perez, Seals & Michalsky 1993, Solar Energy 50(3):235-245, table 1"}};
   if (!rel) j["energy"] = energy(sky);
   const std::string text = j.dump(2);
   SKYLEAF_CHECK_MSG(text.find("null") == std::string::npos, "a non-finite number reached sky.json");

@@ -53,7 +53,8 @@ void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2,
     }
     if (s.dhi_w_m2 <= 0.0) return;
   }
-  const SkyModel& model = c.model;
+  if (c.model.kind == SkyKind::kPerez) s.perez = perez_sky(s.dhi_w_m2, s.dni_w_m2, s.sun_zenith_rad, dni_extra_w_m2);
+  const SkyModel model = instant_model(c.model, s);
   const Vec3 sun = s.sun;
   // The model's normalisation f(z0)·φ(0) is constant over the sky: divide once.
   const double zenith = model.zenith_normalisation(sun);
@@ -122,11 +123,24 @@ std::vector<SkyInstant> sky_timeline(const SkyConditions& c) {
   return out;
 }
 
+SkyModel instant_model(const SkyModel& model, const SkyInstant& instant) {
+  SkyModel m = model;
+  if (m.kind == SkyKind::kPerez && instant.perez) m.perez = *instant.perez;
+  return m;
+}
+
 SkyRadiance averaged_radiance(const SkyModel& model, const std::vector<SkyInstant>& instants) {
+  // Instants share one gradation; a Perez sky's changes with each instant, so it comes
+  // one instant at a time (validate(SkyConditions) refuses a Perez span).
+  SkyModel shared = model;
   std::vector<SunTerm> terms;
   for (const SkyInstant& s : instants)
-    if (s.radiance_scale > 0.0) terms.push_back(SkyRadiance::term(model, s.sun, s.weight * s.radiance_scale));
-  return SkyRadiance(model, terms);
+    if (s.radiance_scale > 0.0) {
+      SKYLEAF_CHECK_MSG(model.kind != SkyKind::kPerez || terms.empty(), "a Perez sky averaged over instants");
+      shared = instant_model(model, s);
+      terms.push_back(SkyRadiance::term(shared, s.sun, s.weight * s.radiance_scale));
+    }
+  return SkyRadiance(shared, terms);
 }
 
 double exact_diffuse_horizontal(const std::vector<SkyInstant>& instants) {

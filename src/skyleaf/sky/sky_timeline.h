@@ -4,6 +4,7 @@
 #include "skyleaf/sky/sky_conditions.h"
 #include "skyleaf/sky/sky_radiance.h"
 
+#include <optional>
 #include <vector>
 
 namespace skyleaf {
@@ -22,7 +23,14 @@ struct SkyInstant {
   /// L = radiance_scale · L/Lz: Lz in W m⁻² sr⁻¹ (DHI / relative_horizontal), or 1
   /// in relative mode; 0 when this instant is dark (night counts as zero).
   double radiance_scale = 0.0;
+  /// A Perez sky's coefficients for this instant (set when the model is kPerez and
+  /// the instant is lit).
+  std::optional<PerezSky> perez;
 };
+
+/// The model as evaluated at `instant`: `model` itself, or a Perez model with the
+/// instant's coefficients.
+SkyModel instant_model(const SkyModel& model, const SkyInstant& instant);
 
 /// The instants of `conditions` (validated first). Apparent sun zenith ≥ 90° is night:
 /// in absolute mode it carries nothing; in relative mode a span's night steps carry
