@@ -24,7 +24,9 @@ find_package(OpenEXR 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Every picture (charts, sky maps, plant renders) is drawn by Cairo: src/skyleaf/report/canvas.cpp.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src)

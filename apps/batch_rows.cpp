@@ -1,5 +1,6 @@
 #include "batch_rows.h"
 
+#include "picture_flag.h"
 #include "score_flags.h"
 #include "sky_options.h"
 
@@ -19,6 +20,7 @@ struct RowFlags {
   ScoreFlags scoring;
   bool render = false;
   std::string view = "az=135,el=30";
+  std::string format;
 };
 
 // The options of a row, as `skyleaf score` registers them (less the plants, the output
@@ -28,9 +30,10 @@ void add_row_flags(CLI::App& app, RowFlags& f) {
   app.add_option("--sky", f.sky_dir, "a directory written by 'skyleaf sky'");
   add_sky_flags(app, f.sky);
   add_score_flags(app, f.scoring);
-  // A row's picture has one place, OUT/rows/<id>/<stem>.png: `render` is yes or no.
-  app.add_flag("--render", f.render, "also write the false-colour PNG");
+  // A row's picture has one place, OUT/rows/<id>/<stem>.<format>: `render` is yes or no.
+  app.add_flag("--render", f.render, "also write the false-colour picture");
   app.add_option("--view", f.view, "az=DEG,el=DEG, or top, north, south, east, west");
+  add_picture_format_flag(app, f.format);
 }
 
 }  // namespace
@@ -73,6 +76,7 @@ BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
     row.options = resolve_score_flags(f.scoring);
     row.sky = sky_request_from_flags(f.sky_dir, f.sky, app);
     const PlantView view = parse_plant_view(f.view);  // checked with or without a picture, as in score
+    row.render_format = choose_picture_format(f.format, "");
     if (f.render) row.render = view;
   } catch (const CLI::ParseError& e) {
     row.error = where + e.what();

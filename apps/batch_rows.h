@@ -13,7 +13,7 @@ namespace skyleaf::cli {
 
 /// The columns a jobs file may have besides `plant` and `id`: `sky`, the long flags of
 /// score's sky, scoring and mesh options without the dashes, `render` (true/false: the
-/// picture OUT/rows/<id>/<stem>.png) and `view`.
+/// picture OUT/rows/<id>/<stem>.png), `view` and `format` (png, svg or pdf).
 std::vector<std::string> batch_columns();
 
 /// One row, resolved. Bad cells do not throw: they set BatchRow::error to a message

@@ -1,6 +1,7 @@
 // `skyleaf compare`: a plant scored under a real sky and under the simplified skies
 // plant models use (uniform:N, turtle:16/46), leaf by leaf.
 #include "commands.h"
+#include "picture_flag.h"
 #include "progress.h"
 #include "score_flags.h"
 #include "sky_options.h"
@@ -25,6 +26,7 @@ struct CompareArgs {
   bool global = false;
   std::string output = "skyleaf-out";
   ScoreFlags scoring;
+  std::string format;
   bool quiet = false;
 };
 
@@ -42,6 +44,7 @@ std::string percent(double v, bool sign = false) {
 void run_compare(const CompareArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
   // Everything the user typed is checked before the sky is computed or a file written.
   CompareOptions options;
+  const PictureFormat format = choose_picture_format(a.format, "");
   for (const std::string& b : a.baselines) options.baselines.push_back(parse_baseline(b));
   if (a.baselines.empty())
     for (const char* b : kDefaultBaselines) options.baselines.push_back(parse_baseline(b));
@@ -57,7 +60,7 @@ void run_compare(const CompareArgs& a, const CLI::App& app, std::ostream& out, s
     const PlantComparison c =
         compare_plant(plant, sky, options, [&](std::size_t d, std::size_t t) { progress(d, t); });
     const std::string stem = std::filesystem::path(plant).stem().string();
-    const std::vector<std::string> files = write_compare_outputs(c, sky, options, a.output, stem);
+    const std::vector<std::string> files = write_compare_outputs(c, sky, options, a.output, stem, format);
     if (a.quiet) continue;
     out << "skyleaf compare: " << plant << ": " << c.reference.size() << " receiving leaves, basis "
         << compare_basis_name(c.basis) << " (" << compare_basis_description(c.basis) << ")\n";
@@ -96,6 +99,7 @@ void add_compare_command(CLI::App& app, Command& command) {
       ->excludes(keep);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
   add_score_flags(*sub, args->scoring);
+  add_picture_format_flag(*sub, args->format, "Options");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   sub->callback([args, sub, &command] {
     command.action = [args, sub](std::ostream& out, std::ostream& err) { run_compare(*args, *sub, out, err); };

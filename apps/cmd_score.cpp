@@ -1,5 +1,6 @@
 // `skyleaf score`: plants and a sky in; per-triangle and per-leaf light out.
 #include "commands.h"
+#include "picture_flag.h"
 #include "progress.h"
 #include "score_flags.h"
 #include "sky_options.h"
@@ -25,6 +26,7 @@ struct ScoreArgs {
   ScoreFlags scoring;
   std::optional<std::string> render;
   std::string view = "az=135,el=30";
+  std::string format;
   bool quiet = false;
   std::optional<double> tolerance_pct;
 };
@@ -85,6 +87,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
   const ScoreOptions options = resolve_score_flags(a.scoring);
   if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);
+  const PictureFormat format = choose_picture_format(a.format, a.render ? *a.render : "");
   require_plant_files(a.plants);
   if (a.render && !a.render->empty() && a.plants.size() > 1)
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
@@ -118,7 +121,11 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     o.out_dir = a.output;
     o.stem = std::filesystem::path(plant).stem().string();
     o.view = view;
-    if (a.render) o.render = a.render->empty() ? (std::filesystem::path(a.output) / (o.stem + ".png")).string() : *a.render;
+    o.render_format = format;
+    if (a.render)
+      o.render = a.render->empty()
+                     ? (std::filesystem::path(a.output) / (o.stem + "." + picture_extension(format))).string()
+                     : *a.render;
     const std::vector<std::string> files = write_score_outputs(score, *sky, plant_options, o);
     if (a.quiet) continue;
     const MeshLoadReport& r = score.report;
@@ -145,10 +152,12 @@ void add_score_command(CLI::App& app, Command& command) {
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
   add_score_flags(*sub, args->scoring);
   const std::string picture = "Picture";
-  sub->add_option("--render", args->render, "write a false-colour PNG by irradiance (no value: OUT/<stem>.png)")
+  sub->add_option("--render", args->render,
+                  "write a false-colour picture by irradiance (no value: OUT/<stem>.png, or .svg/.pdf by --format)")
       ->expected(0, 1)
       ->group(picture);
   sub->add_option("--view", args->view, "az=DEG,el=DEG, or top, north, south, east, west")->group(picture);
+  add_picture_format_flag(*sub, args->format, picture);
   sub->add_option("--tolerance", args->tolerance_pct,
                   "pick p, m and n for this 95th-percentile per-leaf error, percent (docs/speed_accuracy.md)")
       ->group("Scoring");

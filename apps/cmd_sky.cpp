@@ -1,5 +1,6 @@
 // `skyleaf sky`: a place, a time and a sky model in; lights, a summary and sky maps out.
 #include "commands.h"
+#include "picture_flag.h"
 #include "sky_options.h"
 
 #include <skyleaf/core/atomic_file.h>
@@ -15,6 +16,7 @@ struct SkyArgs {
   SkyFlags sky;
   std::string output;
   int map_size = 512;
+  std::string format;
   bool quiet = false;
 };
 
@@ -24,9 +26,10 @@ void run_sky(const SkyArgs& a, std::ostream& out) {
   resolve_sky_flags(a.sky, conditions, options);
   if (a.map_size < 16 || a.map_size > 8192)
     throw InputError("--map-size " + std::to_string(a.map_size) + " is outside [16, 8192] pixels");
+  const PictureFormat format = choose_picture_format(a.format, "");
   const Sky sky = make_sky(conditions, options);  // all input errors surface before any file is written
   check_output_directory(a.output);
-  const std::vector<std::string> files = write_sky_outputs(sky, a.output, a.map_size);
+  const std::vector<std::string> files = write_sky_outputs(sky, a.output, a.map_size, format);
   if (a.quiet) return;
   const SkyBudget& b = sky.budget;
   out << "skyleaf sky: " << sky.lights.size() << " lights (" << b.faces - b.faces_dark << " sky, " << b.sun_lights
@@ -45,6 +48,7 @@ void add_sky_command(CLI::App& app, Command& command) {
   add_sky_flags(*sub, args->sky);
   sub->add_option("-o,--output", args->output, "output directory")->required();
   sub->add_option("--map-size", args->map_size, "sky map width and height, pixels (default 512)");
+  add_picture_format_flag(*sub, args->format, "Options");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   sub->callback([args, &command] { command.action = [args](std::ostream& out, std::ostream&) { run_sky(*args, out); }; });
 }

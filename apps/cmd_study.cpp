@@ -1,6 +1,7 @@
 // `skyleaf study`: the speed/accuracy trade of one plant under one sky — every
 // (p, m, n) of a grid and the uniform baselines against the Monte Carlo reference.
 #include "commands.h"
+#include "picture_flag.h"
 #include "score_flags.h"
 #include "sky_options.h"
 
@@ -22,10 +23,12 @@ struct StudyArgs {
   std::string label;
   double reference_se_pct = 0.05;
   std::string output = "skyleaf-study";
+  std::string format;
   bool quiet = false;
 };
 
 void run_study(StudyArgs a, std::ostream& out, std::ostream& err) {
+  const PictureFormat format = choose_picture_format(a.format, "");
   resolve_sky_flags(a.sky, a.study.conditions, a.study.discretize);
   a.study.sky_label = a.label.empty() ? a.sky.model : a.label;
   a.study.reference.target_relative_se = a.reference_se_pct / 100.0;
@@ -36,7 +39,7 @@ void run_study(StudyArgs a, std::ostream& out, std::ostream& err) {
                     << a.study.samples.size() << " grid points …\n";
   const TradeoffStudy s = run_tradeoff_study(a.plant, score, a.study);
   const std::string stem = std::filesystem::path(a.plant).stem().string();
-  const std::vector<std::string> files = write_tradeoff_outputs(s, a.output, stem);
+  const std::vector<std::string> files = write_tradeoff_outputs(s, a.output, stem, format);
   if (a.quiet) return;
   out << "skyleaf study: " << a.plant << " under " << s.sky_label << ": " << s.leaves << " leaves, reference "
       << s.reference.rays << " rays in " << s.reference_seconds << " s\n";
@@ -84,6 +87,7 @@ void add_study_command(CLI::App& app, Command& command) {
   sub->add_option("--label", args->label, "the sky's name in the outputs (default: the model)")->group(grid);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-study)");
   add_score_flags(*sub, args->scoring);
+  add_picture_format_flag(*sub, args->format, "Options");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   sub->callback([args, &command] {
     if (args->study.baselines.size() == 1 && args->study.baselines[0] == "none") args->study.baselines.clear();

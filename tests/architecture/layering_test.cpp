@@ -123,7 +123,9 @@ TEST(Architecture, EachThirdPartyLibraryBehindOneFile) {
       {R"(#include\s*<embree\d/)", {"trace/visibility.cpp"}},
       {R"(#include\s*<(Imf|Imath|OpenEXR/))", {"report/exr.cpp"}},
       {R"(#include\s*<OpenMesh/)", {"mesh/mesh_io_openmesh.cpp"}},
-      {R"(#include\s*<png\.h>)", {"report/png_io.cpp"}},
+      {R"(#include\s*<(cairo|cairo-\w+)\.h>)", {"report/canvas.cpp"}},
+      // libpng is gone: Cairo reads and writes PNG.
+      {R"(#include\s*<png\.h>)", {}},
   };
   for (const auto& [pattern, owners] : rules) {
     const std::regex re(pattern);

@@ -98,6 +98,18 @@ TEST(CliBatch, RenderColumnWritesThePictureScoreWould) {
   EXPECT_TRUE(fs::exists(dir / "out/rows/row2/rosette.ply"));
 }
 
+TEST(CliBatch, FormatColumnChoosesThePictureFormat) {
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  test::write_text(dir / "jobs.csv", "plant,lights,steps,render,format\n" + rosette + ",16,2,yes,svg\n" + rosette +
+                                         ",16,2,yes,gif\n");
+  const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"});
+  EXPECT_EQ(b.code, 2) << "row 2's format is bad";
+  EXPECT_NE(test::read_file(dir / "out/rows/row1/rosette.svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out/rows/row1/rosette.png"));
+  EXPECT_NE(test::read_file(dir / "out/failures.csv").find("row2,"), std::string::npos);
+}
+
 TEST(CliBatch, BadRowsAreRecordedAndTheRestGoesOn) {
   test::TempDir dir;
   test::write_text(dir / "two.obj", kTwoLeaves);

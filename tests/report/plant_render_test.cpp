@@ -3,7 +3,7 @@
 #include "skyleaf/report/colormap.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/mesh/mesh.h"
-#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/report/canvas.h"
 
 #include <gtest/gtest.h>
 
@@ -75,9 +75,9 @@ PlantView top() { return parse_plant_view("top"); }
 TEST(PlantRender, ImageHasTheViewSize) {
   Mesh m;
   add_rect(m, {0, 0, 0}, {1, 2, 0});
-  EXPECT_EQ(render_plant(m, {1.0, 2.0}, PlantView{}, {}).width, 900);
-  EXPECT_EQ(render_plant(m, {1.0, 2.0}, PlantView{}, {}).height, 700);
-  const RgbImage small = render_plant(m, {1.0, 2.0}, parse_plant_view("se,width=640,height=480"), {});
+  EXPECT_EQ(render_plant(m, {1.0, 2.0}, PlantView{}, {}).width(), 900);
+  EXPECT_EQ(render_plant(m, {1.0, 2.0}, PlantView{}, {}).height(), 700);
+  const RgbImage small = render_plant(m, {1.0, 2.0}, parse_plant_view("se,width=640,height=480"), {}).to_image();
   EXPECT_EQ(small.width, 640);
   EXPECT_EQ(small.height, 480);
 }
@@ -86,7 +86,7 @@ TEST(PlantRender, LargeTriangleFacingTheCameraHasItsColour) {
   Mesh m;
   add_triangle(m, {0, 0, 0}, {2, 0, 0}, {1, 3, 0});  // apex to the north
   const Rgb expected = colormap_viridis(0.5);        // head-on: no shading
-  const RgbImage image = render_plant(m, {5.0}, top(), range(0.0, 10.0));
+  const RgbImage image = render_plant(m, {5.0}, top(), range(0.0, 10.0)).to_image();
   const Box b = find(image, {expected});
   ASSERT_FALSE(b.empty());
   EXPECT_GT(b.y1 - b.y0, image.height / 2);  // fitted to the image
@@ -108,7 +108,7 @@ TEST(PlantRender, NearerTriangleWinsInEitherOrder) {
     const auto near_rect = [&] { add_rect(m, {0.25, 0.5, 1}, {0.75, 1.5, 1}); values.insert(values.end(), {8, 8}); };
     if (near_first) near_rect(), far_rect();
     else far_rect(), near_rect();
-    const RgbImage image = render_plant(m, values, top(), range(0.0, 10.0));
+    const RgbImage image = render_plant(m, values, top(), range(0.0, 10.0)).to_image();
     const Box b = find(image, {far_c, near_c});
     ASSERT_FALSE(b.empty());
     EXPECT_EQ(image.get(b.cx(), b.cy()), near_c) << near_first;
@@ -123,7 +123,7 @@ TEST(PlantRender, SideViewDepthAndHandedness) {
   add_rect(m, {-0.5, 0, 1}, {0.5, 0, 3});    // near panel in front of it
   add_rect(m, {0.7, 0.5, 0}, {0.9, 0.5, 0.5});  // small panel at the east end
   const std::vector<double> values = {2, 2, 8, 8, 6, 6};
-  const RgbImage image = render_plant(m, values, parse_plant_view("south,el=0"), range(0.0, 10.0));
+  const RgbImage image = render_plant(m, values, parse_plant_view("south,el=0"), range(0.0, 10.0)).to_image();
   const Box wall = find(image, {colormap_viridis(0.2), colormap_viridis(0.8), colormap_viridis(0.6)});
   ASSERT_FALSE(wall.empty());
   EXPECT_EQ(image.get(wall.cx(), wall.cy()), colormap_viridis(0.8));
@@ -137,7 +137,7 @@ TEST(PlantRender, SharedEdgesLeaveNoGaps) {
   const Rgb a = colormap_viridis(0.2), b = colormap_viridis(0.8);
   Mesh square;  // two triangles sharing the diagonal
   add_rect(square, {0, 0, 0}, {1, 2, 0});
-  RgbImage image = render_plant(square, {2, 8}, top(), range(0.0, 10.0));
+  RgbImage image = render_plant(square, {2, 8}, top(), range(0.0, 10.0)).to_image();
   Box box = find(image, {a, b});
   ASSERT_FALSE(box.empty());
   int count_a = 0, count_b = 0;
@@ -162,7 +162,7 @@ TEST(PlantRender, SharedEdgesLeaveNoGaps) {
     values.push_back(k % 2 == 0 ? 2 : 8);
   }
   // (A lower image keeps the round fan inside the searched left part.)
-  image = render_plant(fan, values, parse_plant_view("top,height=500"), range(0.0, 10.0));
+  image = render_plant(fan, values, parse_plant_view("top,height=500"), range(0.0, 10.0)).to_image();
   box = find(image, {a, b});
   ASSERT_FALSE(box.empty());
   const double cx = 0.5 * (box.x0 + box.x1), cy = 0.5 * (box.y0 + box.y1);
@@ -180,18 +180,18 @@ TEST(PlantRender, NonFiniteValuesAreGrey) {
   add_rect(m, {0, 0, 0}, {1, 2, 0});
   add_rect(m, {2, 0, 0}, {3, 2, 0});
   const double inf = std::numeric_limits<double>::infinity();
-  const RgbImage image = render_plant(m, {kNaN, inf, 3.0, 3.0}, top(), {});
+  const RgbImage image = render_plant(m, {kNaN, inf, 3.0, 3.0}, top(), {}).to_image();
   const Box grey = find(image, {kGrey});
   ASSERT_FALSE(grey.empty());
   EXPECT_GT(grey.x1 - grey.x0, 50);
   // The finite values alone set the range: one value, mid-scale.
   EXPECT_FALSE(find(image, {colormap_viridis(0.5)}).empty());
   // All NaN still renders, grey.
-  EXPECT_FALSE(find(render_plant(m, {kNaN, kNaN, kNaN, kNaN}, top(), {}), {kGrey}).empty());
+  EXPECT_FALSE(find(render_plant(m, {kNaN, kNaN, kNaN, kNaN}, top(), {}).to_image(), {kGrey}).empty());
 }
 
 TEST(PlantRender, EmptyAndDegenerateMeshesRender) {
-  const RgbImage empty = render_plant(Mesh{}, {}, PlantView{}, {});
+  const RgbImage empty = render_plant(Mesh{}, {}, PlantView{}, {}).to_image();
   EXPECT_EQ(empty.width, 900);
   EXPECT_EQ(empty.height, 700);
   bool note = false;  // something drawn in the plant area: the note
@@ -209,7 +209,7 @@ TEST(PlantRender, EmptyAndDegenerateMeshesRender) {
   Mesh single;  // one finite triangle among non-finite positions
   add_triangle(single, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
   single.positions.push_back({kNaN, kNaN, kNaN});
-  EXPECT_FALSE(find(render_plant(single, {1}, top(), range(0, 1)), {colormap_viridis(1)}).empty());
+  EXPECT_FALSE(find(render_plant(single, {1}, top(), range(0, 1)).to_image(), {colormap_viridis(1)}).empty());
 }
 
 TEST(PlantRender, LogScaleWithZeros) {
@@ -217,7 +217,7 @@ TEST(PlantRender, LogScaleWithZeros) {
   for (int i = 0; i < 4; ++i) add_rect(m, {i, 0, 0}, {i + 0.8, 6, 0});
   PlantRenderStyle log;
   log.log_scale = true;
-  const RgbImage image = render_plant(m, {0, 0, 1, 1, 10, 10, 100, 100}, top(), log);
+  const RgbImage image = render_plant(m, {0, 0, 1, 1, 10, 10, 100, 100}, top(), log).to_image();
   const Box lowest = find(image, {colormap_viridis(0.0)});  // 0 and 1
   const Box highest = find(image, {colormap_viridis(1.0)});  // 100, the easternmost
   ASSERT_FALSE(lowest.empty());

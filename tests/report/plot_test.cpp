@@ -2,16 +2,23 @@
 
 #include "skyleaf/core/atomic_file.h"
 #include "skyleaf/report/colormap.h"
-#include "skyleaf/report/png_io.h"
+#include "skyleaf/report/canvas.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
 namespace skyleaf {
 namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -64,7 +71,7 @@ TEST(Plot, RenderHasRequestedSize) {
   style.height = 480;
   style.title = "Reference vs baseline";
   PlotSeries s{"baseline", {1, 2, 3}, {1.1, 1.9, 3.2}, palette_color(0)};
-  const RgbImage image = render_plot({s}, style);
+  const RgbImage image = render_plot({s}, style).to_image();
   EXPECT_EQ(image.width, 640);
   EXPECT_EQ(image.height, 480);
   EXPECT_GT(count_color(image, palette_color(0)), 3 * 20);  // three markers plus the legend's
@@ -72,7 +79,7 @@ TEST(Plot, RenderHasRequestedSize) {
 
 TEST(Plot, EmptyInputRendersEmptyFrame) {
   std::size_t skipped = 99;
-  const RgbImage none = render_plot({}, PlotStyle{}, &skipped);
+  const RgbImage none = render_plot({}, PlotStyle{}, &skipped).to_image();
   EXPECT_EQ(none.width, 900);
   EXPECT_EQ(none.height, 650);
   EXPECT_EQ(skipped, 0u);
@@ -87,7 +94,7 @@ TEST(Plot, NonFiniteValuesAreSkippedAndCounted) {
   s.lines = true;
   std::size_t skipped = 0;
   PlotStyle style;
-  const RgbImage image = render_plot({s}, style, &skipped);
+  const RgbImage image = render_plot({s}, style, &skipped).to_image();
   EXPECT_EQ(skipped, 3u);
   EXPECT_GT(count_color(image, palette_color(2)), 0);
   PlotSeries all_nan{"all NaN", {kNaN, kNaN}, {kNaN, 1.0}, palette_color(3)};
@@ -133,13 +140,13 @@ TEST(Plot, LegendAvoidsThePoints) {
     s.x.push_back(0.2 * i);
     s.y.push_back(10.0 - 0.2 * i);
   }
-  const int unlabelled = count_color(render_plot({s}, PlotStyle{}), palette_color(5));
+  const int unlabelled = count_color(render_plot({s}, PlotStyle{}).to_image(), palette_color(5));
   s.label = "crowded";
-  const int labelled = count_color(render_plot({s}, PlotStyle{}), palette_color(5));
-  RgbImage disc = make_rgb_image(9, 9);
-  draw_circle_filled(disc, 4, 4, 3.5, palette_color(5));
-  // Every marker stays visible; the legend adds just its own sample marker.
-  EXPECT_EQ(labelled, unlabelled + count_color(disc, palette_color(5)));
+  const int labelled = count_color(render_plot({s}, PlotStyle{}).to_image(), palette_color(5));
+  // Every marker stays visible; the legend adds just its own sample marker (the
+  // fully covered pixels of a disc of radius 3.5: about 25-35).
+  EXPECT_GT(labelled, unlabelled + 15);
+  EXPECT_LT(labelled, unlabelled + 45);
 }
 
 TEST(Plot, MismatchedSeriesIsABug) {
@@ -165,10 +172,12 @@ TEST(Plot, OneToOneScatterWritesPng) {
   a.x.push_back(kNaN);
   a.y.push_back(1.0);
   std::size_t skipped = 0;
-  const RgbImage image = render_plot({a, b}, style, &skipped);
+  const Canvas chart = render_plot({a, b}, style, &skipped);
+  const RgbImage image = chart.to_image();
   EXPECT_EQ(skipped, 1u);
   EXPECT_GT(count_color(image, Rgb{110, 110, 110}), 100);  // the dashed 1:1 line and the note
-  write_png(output_dir() + "/scatter.png", image);
+  chart.save(output_dir() + "/scatter.png", PictureFormat::kPng);
+  EXPECT_EQ(read_png(output_dir() + "/scatter.png").rgb, image.rgb);
 
   PlotStyle log;
   log.title = "Convergence, log-log";
@@ -181,7 +190,11 @@ TEST(Plot, OneToOneScatterWritesPng) {
     c.x.push_back(std::pow(2.0, k));
     c.y.push_back(50.0 / std::sqrt(std::pow(2.0, k)));
   }
-  write_png(output_dir() + "/loglog.png", render_plot({c}, log));
+  render_plot({c}, log).save(output_dir() + "/loglog.svg", PictureFormat::kSvg);
+  const std::string svg = read_text(output_dir() + "/loglog.svg");
+  // Real axis labels, and decade tick labels, as text of the SVG.
+  for (const char* label : {"samples per pixel", "RMS error (%)", "Convergence, log-log", ">1000<", ">10<"})
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
 }
 
 }  // namespace

@@ -3,8 +3,7 @@
 #include "skyleaf/core/atomic_file.h"
 #include "skyleaf/report/colormap.h"
 #include "skyleaf/core/error.h"
-#include "skyleaf/report/png_io.h"
-#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/report/canvas.h"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +46,8 @@ TEST(ScalarMap, MagnifiesSmallFieldsAndAddsBar) {
   ScalarMapStyle style;
   style.title = "Irradiance, 21 June 12:00";
   style.units = "W/m\xC2\xB2";
-  const RgbImage image = render_scalar_map(gradient(64, 32), {}, style);
+  const Canvas map = render_scalar_map(gradient(64, 32), {}, style);
+  const RgbImage image = map.to_image();
   // 64 × 32 is magnified 8 times to 512 × 256; the bar and labels sit to the right.
   EXPECT_GT(image.width, 16 + 512 + 24 + 24);
   EXPECT_GE(image.height, kMapYWithTitle + 256);
@@ -55,11 +55,12 @@ TEST(ScalarMap, MagnifiesSmallFieldsAndAddsBar) {
   EXPECT_EQ(image.get(kMapX, kMapYWithTitle), colormap_viridis(0.0));
   EXPECT_EQ(image.get(kMapX + 7, kMapYWithTitle + 7), colormap_viridis(0.0));
   EXPECT_EQ(image.get(kMapX + 511, kMapYWithTitle + 255), colormap_viridis(1.0));
-  write_png(output_dir() + "/gradient.png", image);
+  map.save(output_dir() + "/gradient.png", PictureFormat::kPng);
+  EXPECT_EQ(read_png(output_dir() + "/gradient.png").rgb, image.rgb);
 }
 
 TEST(ScalarMap, LargeFieldsAreNotMagnified) {
-  const RgbImage image = render_scalar_map(gradient(600, 300), {}, ScalarMapStyle{});
+  const RgbImage image = render_scalar_map(gradient(600, 300), {}, ScalarMapStyle{}).to_image();
   EXPECT_GT(image.width, 600);
   EXPECT_LT(image.width, 800);
   EXPECT_EQ(image.get(kMapX + 599, kMapYWithoutTitle + 299), colormap_viridis(1.0));
@@ -70,7 +71,7 @@ TEST(ScalarMap, MaskedPixelsAreDarkGrey) {
   std::vector<std::uint8_t> mask(16, 1);
   mask[0] = 0;
   values.at(1, 0) = std::numeric_limits<float>::quiet_NaN();  // not a value: never drawn
-  const RgbImage image = render_scalar_map(values, mask, ScalarMapStyle{});
+  const RgbImage image = render_scalar_map(values, mask, ScalarMapStyle{}).to_image();
   const int zoom = 16;  // magnification is capped at 16
   EXPECT_EQ(image.get(kMapX, kMapYWithoutTitle), kNoValue);
   EXPECT_EQ(image.get(kMapX + zoom, kMapYWithoutTitle), kNoValue);
@@ -82,12 +83,12 @@ TEST(ScalarMap, MaskedPixelsAreDarkGrey) {
 
 TEST(ScalarMap, AllZeroFieldRenders) {
   const FloatImage zeros = make_float_image(10, 10, 1);
-  const RgbImage linear = render_scalar_map(zeros, {}, ScalarMapStyle{});
+  const RgbImage linear = render_scalar_map(zeros, {}, ScalarMapStyle{}).to_image();
   EXPECT_EQ(linear.get(kMapX, kMapYWithoutTitle), colormap_viridis(0.0));
   ScalarMapStyle log;
   log.log_scale = true;
   log.title = "all zero, log scale";
-  const RgbImage logged = render_scalar_map(zeros, {}, log);
+  const RgbImage logged = render_scalar_map(zeros, {}, log).to_image();
   EXPECT_EQ(logged.get(kMapX, kMapYWithTitle), colormap_viridis(0.0));
 }
 
@@ -99,7 +100,7 @@ TEST(ScalarMap, LogScaleGivesZerosTheLowestColour) {
   ScalarMapStyle style;
   style.log_scale = true;
   style.units = "W/m\xC2\xB2";
-  const RgbImage image = render_scalar_map(values, {}, style);
+  const RgbImage image = render_scalar_map(values, {}, style).to_image();
   const int zoom = 16;
   EXPECT_EQ(image.get(kMapX, kMapYWithoutTitle), colormap_viridis(0.0));
   EXPECT_EQ(image.get(kMapX + zoom, kMapYWithoutTitle), colormap_viridis(0.0));
@@ -109,11 +110,11 @@ TEST(ScalarMap, LogScaleGivesZerosTheLowestColour) {
 TEST(ScalarMap, ConstantAndEmptyFieldsRender) {
   EXPECT_NO_THROW(render_scalar_map(make_float_image(5, 5, 1, 42.0f), {}, ScalarMapStyle{}));
   EXPECT_NO_THROW(render_scalar_map(make_float_image(5, 5, 1, -3.0f), {}, ScalarMapStyle{}));
-  const RgbImage empty = render_scalar_map(FloatImage{}, {}, ScalarMapStyle{});
+  const RgbImage empty = render_scalar_map(FloatImage{}, {}, ScalarMapStyle{}).to_image();
   EXPECT_GT(empty.width, 0);
   EXPECT_GT(empty.height, 0);
   const RgbImage masked = render_scalar_map(gradient(2, 2), std::vector<std::uint8_t>(4, 0),
-                                            ScalarMapStyle{});
+                                            ScalarMapStyle{}).to_image();
   EXPECT_EQ(masked.get(kMapX, kMapYWithoutTitle), kNoValue);
 }
 
@@ -124,7 +125,7 @@ TEST(ScalarMap, ExplicitLimitsAreUsed) {
   FloatImage values = make_float_image(2, 1, 1);
   values.at(0, 0) = 5.0f;   // below: lowest colour
   values.at(1, 0) = 15.0f;  // middle
-  const RgbImage image = render_scalar_map(values, {}, style);
+  const RgbImage image = render_scalar_map(values, {}, style).to_image();
   EXPECT_EQ(image.get(kMapX, kMapYWithoutTitle), colormap_viridis(0.0));
   EXPECT_EQ(image.get(kMapX + 16, kMapYWithoutTitle), colormap_viridis(0.5));
   // Only one limit, on the wrong side of the data: still a valid range.
@@ -162,15 +163,14 @@ TEST(ScalarMap, LongTitleAndUnitsStayInside) {
   ScalarMapStyle style;
   style.title = "radiance-equivalent E_k / Omega_k of each sky light, Perez, p = 145";
   style.units = "Lz (relative to the zenith radiance)";
-  const RgbImage image = render_scalar_map(gradient(10, 10), {}, style);
-  EXPECT_GE(image.width, text_width(style.title, 2) + 32);
+  const RgbImage image = render_scalar_map(gradient(10, 10), {}, style).to_image();
+  EXPECT_GE(image.width, text_width_px(style.title, 16.0, true) + 32);
   // The units do not fit upright beside a 200-pixel bar, so they go below it:
   // the bottom rows hold ink.
   bool ink_low = false;
   for (int y = image.height - 40; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) ink_low |= image.get(x, y) == Rgb{20, 20, 20};
   EXPECT_TRUE(ink_low);
-  write_png(output_dir() + "/long_labels.png", image);
 }
 
 TEST(ScalarMap, WideLogRangeWritesPng) {
@@ -185,10 +185,11 @@ TEST(ScalarMap, WideLogRangeWritesPng) {
   style.title = "Sky view factor test, log scale";
   style.units = "kWh/m\xC2\xB2";
   style.log_scale = true;
-  const RgbImage image = render_scalar_map(values, mask, style);
+  const Canvas map = render_scalar_map(values, mask, style);
+  const RgbImage image = map.to_image();
   EXPECT_TRUE(has_color(image, kNoValue));
   const std::string path = output_dir() + "/log_map.png";
-  write_png(path, image);
+  map.save(path, PictureFormat::kPng);
   EXPECT_EQ(read_png(path).width, image.width);
 }
 

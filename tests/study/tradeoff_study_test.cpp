@@ -143,7 +143,7 @@ TEST(TradeoffStudy, SweepOnATinyPlantUnderASpan) {
   const std::string csv = tradeoff_csv(s);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
-  const RgbImage im = tradeoff_plot(s);
+  const RgbImage im = tradeoff_plot(s).to_image();
   EXPECT_EQ(im.width, 3 * 640);
   const std::vector<std::string> files = write_tradeoff_outputs(s, dir / "out", "tiny");
   ASSERT_EQ(files.size(), 4u);

@@ -288,7 +288,8 @@ class Runner {
     out.stem = fs::path(row.plant).stem().string();
     if (row.render) {
       out.view = *row.render;
-      out.render = (fs::path(dir) / (out.stem + ".png")).string();
+      out.render = (fs::path(dir) / (out.stem + "." + picture_extension(row.render_format))).string();
+      out.render_format = row.render_format;
     }
     ManifestEntry entry;
     entry.row = row.row;
@@ -353,6 +354,8 @@ std::string row_parameters_json(const BatchRow& row) {
   if (row.render)
     j["render"] = {{"azimuth_deg", row.render->azimuth_deg}, {"elevation_deg", row.render->elevation_deg},
                    {"width", row.render->width}, {"height", row.render->height}};
+  // Only a format other than PNG is named, so that PNG rows of older runs stay complete.
+  if (row.render && row.render_format != PictureFormat::kPng) j["render"]["format"] = picture_extension(row.render_format);
   return j.dump();
 }
 

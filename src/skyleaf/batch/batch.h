@@ -27,8 +27,10 @@ struct BatchRow {
   std::string error;
   SkyRequest sky;
   ScoreOptions options;
-  /// Set: also render OUT/rows/<id>/<stem>.png from this view (`skyleaf score --render`).
+  /// Set: also render OUT/rows/<id>/<stem>.png (or .svg, .pdf: render_format) from this
+  /// view (`skyleaf score --render`).
   std::optional<PlantView> render;
+  PictureFormat render_format = PictureFormat::kPng;
 };
 
 enum class RowStatus {

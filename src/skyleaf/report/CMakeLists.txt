@@ -1,1 +1,1 @@
-skyleaf_layer(report PUBLIC skyleaf_mesh PRIVATE OpenEXR::OpenEXR PNG::PNG)
+skyleaf_layer(report PUBLIC skyleaf_mesh PRIVATE OpenEXR::OpenEXR PkgConfig::CAIRO)

@@ -3,7 +3,7 @@
 /// a per-triangle value (the light it receives, say), lightly shaded so the shape
 /// reads, beside a labelled colour bar — so a person can look instead of read.
 #include "skyleaf/mesh/mesh.h"
-#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/report/canvas.h"
 
 #include <limits>
 #include <string>
@@ -20,8 +20,8 @@ struct PlantView {
   /// 90 = from straight above (then the azimuth still turns the picture: 180 puts
   /// north up and east right), negative = from below.
   double elevation_deg = 30.0;
-  int width = 900;   ///< whole image, pixels, 200–16384
-  int height = 700;  ///< whole image, pixels, 150–16384
+  int width = 900;   ///< whole page, pixels, 200–16384
+  int height = 700;  ///< whole page, pixels, 150–16384
 };
 
 /// Parses a view: comma-separated items applied left to right, each a name or
@@ -48,23 +48,23 @@ struct PlantRenderStyle {
 };
 
 /// Renders `mesh` as seen from `view`: an orthographic projection fitted (with a
-/// margin) into the area left of the colour bar, hidden surfaces removed by a
-/// z-buffer, each triangle in the viridis colour of its value times a Lambert
+/// margin) into the area left of the colour bar, each triangle a vector polygon
+/// drawn far to near (painter's order by the depth of its centroid), each triangle in the viridis colour of its value times a Lambert
 /// factor 0.75 + 0.25·|n·v| (n its normal, v the view direction; both faces lit,
 /// so a triangle seen head-on has exactly its colour-map colour). NaN and other
 /// non-finite values (non-receivers) are drawn light grey (200, 200, 200) under
 /// the same shading. White background, title on top, colour bar with round ticks
 /// and the units on the right, a compass (ground rose with N, and an "up" arrow)
 /// and the view angles in the bottom-left corner.
-/// Adjacent triangles leave no gaps (top-left fill rule on shared, snapped
-/// vertices); degenerate triangles and triangles with a non-finite corner are
-/// skipped; an empty mesh gives the frame with a note. Parallel (TBB); ties in
-/// depth go to the later triangle, so the picture does not depend on scheduling.
+/// Adjacent triangles leave no gaps in a PNG (crisp edges sampled at pixel
+/// centres); degenerate triangles and triangles with a non-finite corner are
+/// skipped; an empty mesh gives the frame with a note. Ties in depth go to the
+/// later triangle, so the picture does not depend on scheduling.
 /// `triangle_values` must have one entry per triangle and the triangles must
 /// index existing positions (else std::logic_error: a bug). A view out of range,
 /// a non-finite limit, a limit ≤ 0 on a log scale or min_value ≥ max_value throw
 /// InputError.
-RgbImage render_plant(const Mesh& mesh, const std::vector<double>& triangle_values,
-                      const PlantView& view, const PlantRenderStyle& style);
+Canvas render_plant(const Mesh& mesh, const std::vector<double>& triangle_values,
+                    const PlantView& view, const PlantRenderStyle& style);
 
 }  // namespace skyleaf

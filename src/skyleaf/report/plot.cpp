@@ -16,9 +16,12 @@ constexpr Rgb kInk{20, 20, 20};
 constexpr Rgb kGrid{228, 228, 228};
 constexpr Rgb kMuted{110, 110, 110};
 constexpr Rgb kLegendBorder{170, 170, 170};
-constexpr int kTextScale = 2;   // labels and ticks: 14-pixel capitals
-constexpr int kTickLength = 6;  // pixels outside the frame
+constexpr double kLabelPx = 14.0;   // font size of tick and axis labels
+constexpr double kTitlePx = 17.0;   // font size of the title (smaller if it would not fit)
+constexpr double kTickLength = 6.0;  // pixels outside the frame
 constexpr double kMarkerRadius = 3.5;
+constexpr double kDataLinePx = 2.0;
+constexpr double kDashPx = 10.0;  // the 1:1 line's dashes
 // Beyond this magnitude (or below its inverse on a log axis) a span of two
 // values could overflow; such points are treated like non-finite ones.
 constexpr double kMaxMagnitude = 1e300;
@@ -195,8 +198,8 @@ std::vector<AxisTick> log_ticks(double lo, double hi, int target_count) {
   return linear_ticks(lo, hi, target_count);  // less than a factor of ~1.5
 }
 
-RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& style,
-                     std::size_t* skipped_points) {
+Canvas render_plot(const std::vector<PlotSeries>& series, const PlotStyle& style,
+                   std::size_t* skipped_points) {
   SKYLEAF_CHECK_MSG(style.width >= 200 && style.width <= 16384 && style.height >= 150 &&
                         style.height <= 16384,
                     "bad plot size " << style.width << "x" << style.height);
@@ -227,41 +230,43 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
 
   // Layout, from the outside in: title (and note) on top, x labels below, y
   // labels on the left; the frame takes what is left.
-  const int w = style.width;
-  const int h = style.height;
-  const int title_scale = text_width(style.title, 3) <= w - 40 ? 3 : kTextScale;
-  const int line = text_height(kTextScale);
-  int top = 12;
-  if (!style.title.empty()) top += text_height(title_scale) + 8;
-  const int note_y = top;
-  if (skipped > 0) top += line + 6;
-  top += 8;
-  const int bottom = 10 + kTickLength + 6 + line + (style.x_label.empty() ? 0 : 10 + line) + 10;
-  const int py0 = top;
-  const int py1 = std::max(py0 + 20, h - bottom);
-  const std::vector<AxisTick> y_ticks = ya.ticks(std::clamp((py1 - py0) / 80, 3, 10));
-  int y_label_width = 0;
-  for (const AxisTick& t : y_ticks)
-    y_label_width = std::max(y_label_width, text_width(t.label, kTextScale));
-  const int y_title_x = 12;
-  const int px0 =
-      y_title_x + (style.y_label.empty() ? 0 : line + 12) + y_label_width + kTickLength + 6;
-  const std::vector<AxisTick> x_ticks = xa.ticks(std::clamp((w - px0 - 24) / 110, 3, 10));
-  const int last_half = x_ticks.empty() ? 0 : text_width(x_ticks.back().label, kTextScale) / 2;
-  const int px1 = std::max(px0 + 20, w - std::max(24, last_half + 6));
+  const double w = style.width;
+  const double h = style.height;
+  const double title_px = fitting_title_px(style.title, kTitlePx, w - 40.0);
+  const double cap = cap_height_px(kLabelPx);
+  double top = 14.0;
+  if (!style.title.empty()) top += cap_height_px(title_px) + 12.0;
+  const double note_y = top;
+  if (skipped > 0) top += cap + 8.0;
+  top += 10.0;
+  const double bottom = 10.0 + kTickLength + 6.0 + cap + (style.x_label.empty() ? 0.0 : 14.0 + cap) + 12.0;
+  const double py0 = std::round(top);
+  const double py1 = std::max(py0 + 20.0, std::round(h - bottom));
+  const std::vector<AxisTick> y_ticks = ya.ticks(std::clamp(static_cast<int>(py1 - py0) / 80, 3, 10));
+  double y_label_width = 0.0;
+  for (const AxisTick& t : y_ticks) y_label_width = std::max(y_label_width, text_width_px(t.label, kLabelPx));
+  const double y_title_x = 12.0;
+  const double px0 = std::round(y_title_x + (style.y_label.empty() ? 0.0 : cap + 16.0) + y_label_width +
+                                kTickLength + 6.0);
+  const std::vector<AxisTick> x_ticks = xa.ticks(std::clamp(static_cast<int>(w - px0 - 24.0) / 110, 3, 10));
+  const double last_half = x_ticks.empty() ? 0.0 : text_width_px(x_ticks.back().label, kLabelPx) / 2.0;
+  const double px1 = std::max(px0 + 20.0, std::round(w - std::max(24.0, last_half + 6.0)));
 
-  const auto to_x = [&](double v) {
-    return static_cast<int>(std::lround(px0 + xa.fraction(v) * (px1 - px0)));
-  };
-  const auto to_y = [&](double v) {
-    return static_cast<int>(std::lround(py1 - ya.fraction(v) * (py1 - py0)));
-  };
+  const auto to_x = [&](double v) { return px0 + xa.fraction(v) * (px1 - px0); };
+  const auto to_y = [&](double v) { return py1 - ya.fraction(v) * (py1 - py0); };
+  // Hairlines on pixel centres stay one crisp pixel wide in the PNG.
+  const auto crisp = [](double v) { return std::floor(v) + 0.5; };
 
-  RgbImage image = make_rgb_image(w, h, kWhite);
+  Canvas canvas(style.width, style.height, kWhite);
+  TextStyle label;
+  label.size_px = kLabelPx;
+  label.colour = kInk;
 
   // Grid, then minor decade ticks, under everything else.
-  for (const AxisTick& t : x_ticks) draw_line(image, to_x(t.value), py0, to_x(t.value), py1, kGrid);
-  for (const AxisTick& t : y_ticks) draw_line(image, px0, to_y(t.value), px1, to_y(t.value), kGrid);
+  for (const AxisTick& t : x_ticks)
+    canvas.line({crisp(to_x(t.value)), py0}, {crisp(to_x(t.value)), py1}, kGrid);
+  for (const AxisTick& t : y_ticks)
+    canvas.line({px0, crisp(to_y(t.value))}, {px1, crisp(to_y(t.value))}, kGrid);
   for (const Axis* a : {&xa, &ya}) {
     if (!a->log || a->hi - a->lo > 8.0) continue;
     for (int d = static_cast<int>(std::floor(a->lo)); d <= static_cast<int>(std::ceil(a->hi)); ++d)
@@ -269,8 +274,8 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
         const double v = m * std::pow(10.0, d);
         const double f = a->fraction(v);
         if (f < 0.0 || f > 1.0) continue;
-        if (a == &xa) draw_line(image, to_x(v), py1, to_x(v), py1 - 3, kInk);
-        else draw_line(image, px0, to_y(v), px0 + 3, to_y(v), kInk);
+        if (a == &xa) canvas.line({crisp(to_x(v)), py1}, {crisp(to_x(v)), py1 - 4.0}, kInk);
+        else canvas.line({px0, crisp(to_y(v))}, {px0 + 4.0, crisp(to_y(v))}, kInk);
       }
   }
 
@@ -278,60 +283,68 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
     const double lo = std::max(xa.lo, ya.lo);
     const double hi = std::min(xa.hi, ya.hi);
     const auto data = [&](double u) { return style.log_x ? std::pow(10.0, u) : u; };
-    draw_dashed_line(image, to_x(data(lo)), to_y(data(lo)), to_x(data(hi)), to_y(data(hi)), kMuted,
-                     10, 6, 2);
+    canvas.line({to_x(data(lo)), to_y(data(lo))}, {to_x(data(hi)), to_y(data(hi))}, kMuted, kDataLinePx, kDashPx);
   }
 
-  std::vector<std::pair<int, int>> drawn;  // marker centres, for placing the legend
+  std::vector<Point> drawn;  // marker centres, for placing the legend
   for (const PlotSeries& s : series) {
-    bool have_previous = false;
-    int qx = 0, qy = 0;
+    std::vector<Point> run;  // the current unbroken stretch of line
+    const auto flush = [&] {
+      if (s.lines) canvas.polyline(run, s.color, kDataLinePx);
+      run.clear();
+    };
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!drawable(s.x[i], style.log_x) || !drawable(s.y[i], style.log_y)) {
-        have_previous = false;  // a gap in the data is a gap in the line
+        flush();  // a gap in the data is a gap in the line
         continue;
       }
-      const int cx = to_x(s.x[i]);
-      const int cy = to_y(s.y[i]);
-      if (s.lines && have_previous) draw_line(image, qx, qy, cx, cy, s.color, 2);
-      if (s.points) draw_circle_filled(image, cx, cy, kMarkerRadius, s.color);
-      drawn.emplace_back(cx, cy);
-      have_previous = true;
-      qx = cx;
-      qy = cy;
+      run.push_back({to_x(s.x[i]), to_y(s.y[i])});
+    }
+    flush();
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!drawable(s.x[i], style.log_x) || !drawable(s.y[i], style.log_y)) continue;
+      const Point p{to_x(s.x[i]), to_y(s.y[i])};
+      if (s.points) canvas.fill_circle(p, kMarkerRadius, s.color);
+      drawn.push_back(p);
     }
   }
 
   // Frame, ticks and labels on top of the data.
-  draw_rect(image, px0, py0, px1 - px0 + 1, py1 - py0 + 1, kInk);
+  canvas.stroke_rect(px0 + 0.5, py0 + 0.5, px1 - px0, py1 - py0, kInk);
+  label.halign = HAlign::kCentre;
+  label.valign = VAlign::kTop;
   for (const AxisTick& t : x_ticks) {
-    const int x = to_x(t.value);
-    draw_line(image, x, py1 + 1, x, py1 + kTickLength, kInk);
-    draw_text(image, x - text_width(t.label, kTextScale) / 2, py1 + kTickLength + 6, t.label, kInk,
-              kTextScale);
+    const double x = crisp(to_x(t.value));
+    canvas.line({x, py1 + 1.0}, {x, py1 + 1.0 + kTickLength}, kInk);
+    canvas.text({x, py1 + kTickLength + 6.0}, t.label, label);
   }
+  label.halign = HAlign::kRight;
+  label.valign = VAlign::kMiddle;
   for (const AxisTick& t : y_ticks) {
-    const int y = to_y(t.value);
-    draw_line(image, px0 - kTickLength, y, px0 - 1, y, kInk);
-    draw_text(image, px0 - kTickLength - 6 - text_width(t.label, kTextScale),
-              y - 7 * kTextScale / 2, t.label, kInk, kTextScale);
+    const double y = crisp(to_y(t.value));
+    canvas.line({px0 - kTickLength, y}, {px0, y}, kInk);
+    canvas.text({px0 - kTickLength - 6.0, y}, t.label, label);
   }
+  label.halign = HAlign::kCentre;
+  label.valign = VAlign::kTop;
   if (!style.x_label.empty())
-    draw_text(image, (px0 + px1) / 2 - text_width(style.x_label, kTextScale) / 2,
-              py1 + kTickLength + 6 + line + 10, style.x_label, kInk, kTextScale);
-  if (!style.y_label.empty())
-    draw_text_vertical(image, y_title_x,
-                       (py0 + py1) / 2 - text_width(style.y_label, kTextScale) / 2, style.y_label,
-                       kInk, kTextScale);
-  if (!style.title.empty())
-    draw_text(image, w / 2 - text_width(style.title, title_scale) / 2, 12, style.title, kInk,
-              title_scale);
+    canvas.text({(px0 + px1) / 2.0, py1 + kTickLength + 6.0 + cap + 14.0}, style.x_label, label);
+  if (!style.y_label.empty()) {
+    TextStyle upright = label;
+    upright.valign = VAlign::kBaseline;
+    upright.angle_deg = 90.0;  // reads bottom to top, the glyphs left of the anchor
+    canvas.text({y_title_x + cap, (py0 + py1) / 2.0}, style.y_label, upright);
+  }
+  canvas.title(style.title, title_px, 14.0);
   if (skipped > 0) {
     const std::string why =
         style.log_x || style.log_y ? "not finite, or <= 0 on a log axis" : "not finite";
     const std::string note = std::to_string(skipped) + (skipped == 1 ? " point" : " points") +
                              " not drawn (" + why + ")";
-    draw_text(image, w - 12 - text_width(note, kTextScale), note_y, note, kMuted, kTextScale);
+    TextStyle muted = label;
+    muted.halign = HAlign::kRight;
+    muted.colour = kMuted;
+    canvas.text({w - 12.0, note_y}, note, muted);
   }
 
   // Legend: labelled series (and the 1:1 line) in a box in the corner of the
@@ -345,47 +358,46 @@ RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& sty
     if (!s.label.empty()) entries.push_back({&s, s.label});
   if (one_to_one) entries.push_back({nullptr, "1:1"});
   if (!entries.empty()) {
-    const int row = text_line_height(kTextScale);
-    int label_width = 0;
-    for (const Entry& e : entries)
-      label_width = std::max(label_width, text_width(e.label, kTextScale));
-    const int box_w = 10 + 30 + 8 + label_width + 10;
-    const int box_h = static_cast<int>(entries.size()) * row + 10;
-    const int left = px0 + 12;
-    const int right = px1 - 12 - box_w;
-    const int upper = py0 + 12;
-    const int lower = py1 - 12 - box_h;
-    int lx = left;
-    int ly = upper;
+    const double row = std::round(kLabelPx * 1.4);
+    double label_width = 0.0;
+    for (const Entry& e : entries) label_width = std::max(label_width, text_width_px(e.label, kLabelPx));
+    const double box_w = std::ceil(10.0 + 30.0 + 8.0 + label_width + 10.0);
+    const double box_h = static_cast<double>(entries.size()) * row + 10.0;
+    const double left = px0 + 12.0;
+    const double right = px1 - 12.0 - box_w;
+    const double upper = py0 + 12.0;
+    const double lower = py1 - 12.0 - box_h;
+    Point corner{left, upper};
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
-    for (const auto& [cx, cy] : {std::pair{left, upper}, std::pair{right, upper},
-                                 std::pair{right, lower}, std::pair{left, lower}}) {
-      const int margin = static_cast<int>(std::ceil(kMarkerRadius));
+    for (const Point c : {Point{left, upper}, Point{right, upper}, Point{right, lower}, Point{left, lower}}) {
+      const double margin = std::ceil(kMarkerRadius);
       std::size_t hidden = 0;
-      for (const auto& [x, y] : drawn)
-        hidden += x >= cx - margin && x <= cx + box_w + margin && y >= cy - margin &&
-                  y <= cy + box_h + margin;
+      for (const Point& p : drawn)
+        hidden += p.x >= c.x - margin && p.x <= c.x + box_w + margin && p.y >= c.y - margin &&
+                  p.y <= c.y + box_h + margin;
       if (hidden < fewest) {
         fewest = hidden;
-        lx = cx;
-        ly = cy;
+        corner = c;
       }
     }
-    fill_rect(image, lx, ly, box_w, box_h, kWhite);
-    draw_rect(image, lx, ly, box_w, box_h, kLegendBorder);
+    canvas.fill_rect(corner.x, corner.y, box_w, box_h, kWhite);
+    canvas.stroke_rect(corner.x + 0.5, corner.y + 0.5, box_w - 1.0, box_h - 1.0, kLegendBorder);
+    TextStyle entry_label = label;
+    entry_label.halign = HAlign::kLeft;
+    entry_label.valign = VAlign::kMiddle;
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      const int cy = ly + 6 + static_cast<int>(i) * row + 7 * kTextScale / 2;
+      const double cy = corner.y + 5.0 + (static_cast<double>(i) + 0.5) * row;
       const PlotSeries* s = entries[i].series;
       if (s == nullptr) {
-        draw_dashed_line(image, lx + 10, cy, lx + 40, cy, kMuted, 10, 6, 2);
+        canvas.line({corner.x + 10.0, cy}, {corner.x + 40.0, cy}, kMuted, kDataLinePx, kDashPx);
       } else {
-        if (s->lines) draw_line(image, lx + 10, cy, lx + 40, cy, s->color, 2);
-        if (s->points) draw_circle_filled(image, lx + 25, cy, kMarkerRadius, s->color);
+        if (s->lines) canvas.line({corner.x + 10.0, cy}, {corner.x + 40.0, cy}, s->color, kDataLinePx);
+        if (s->points) canvas.fill_circle({corner.x + 25.0, cy}, kMarkerRadius, s->color);
       }
-      draw_text(image, lx + 48, cy - 7 * kTextScale / 2, entries[i].label, kInk, kTextScale);
+      canvas.text({corner.x + 48.0, cy}, entries[i].label, entry_label);
     }
   }
-  return image;
+  return canvas;
 }
 
 }  // namespace skyleaf

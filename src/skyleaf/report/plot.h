@@ -1,8 +1,8 @@
 #pragma once
 /// A small 2-D chart renderer for reports: scatter and line series on linear or
-/// logarithmic axes, drawn into an RgbImage ready for write_png. Also the tick
-/// choosers it uses, which the scalar-map colour bar shares.
-#include "skyleaf/report/rgb_image.h"
+/// logarithmic axes, drawn on a Canvas (saved as PNG, SVG or PDF). Also the tick
+/// choosers it uses, which the colour bars share.
+#include "skyleaf/report/canvas.h"
 
 #include <cstddef>
 #include <string>
@@ -30,8 +30,8 @@ struct PlotStyle {
   std::string y_label;  ///< left of the y axis, reading upwards
   bool log_x = false;   ///< logarithmic x axis (base 10)
   bool log_y = false;   ///< logarithmic y axis (base 10)
-  int width = 900;      ///< image width in pixels, 200–16384
-  int height = 650;     ///< image height in pixels, 150–16384
+  int width = 900;      ///< page width in pixels, 200–16384
+  int height = 650;     ///< page height in pixels, 150–16384
   /// Dashed y = x reference line, for reference-vs-baseline scatter. Both axes
   /// then share one range so that the line is the diagonal. Ignored when exactly
   /// one axis is logarithmic (y = x would not be straight).
@@ -42,9 +42,9 @@ struct PlotStyle {
 /// axes), the series, a legend of the labelled series and the title. Axis ranges
 /// cover the drawable points with a small margin; no series or no drawable point
 /// gives an empty frame over [0, 1] (or [1, 10] on a log axis). Skipped points are
-/// counted, noted in the image and, when `skipped_points` is given, stored there.
-RgbImage render_plot(const std::vector<PlotSeries>& series, const PlotStyle& style,
-                     std::size_t* skipped_points = nullptr);
+/// counted, noted on the chart and, when `skipped_points` is given, stored there.
+Canvas render_plot(const std::vector<PlotSeries>& series, const PlotStyle& style,
+                   std::size_t* skipped_points = nullptr);
 
 /// One axis tick: its value in data units and the label to print.
 struct AxisTick {

@@ -1,13 +1,12 @@
 #include "skyleaf/report/scalar_map.h"
 
-#include "skyleaf/report/colormap.h"
-#include "skyleaf/report/colour_scale.h"
 #include "skyleaf/core/error.h"
-#include "skyleaf/report/plot.h"
+#include "skyleaf/report/colormap.h"
+#include "skyleaf/report/colour_bar.h"
+#include "skyleaf/report/colour_scale.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace skyleaf {
 namespace {
@@ -16,17 +15,47 @@ constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kInk{20, 20, 20};
 constexpr Rgb kNoValue{64, 64, 64};
 constexpr Rgb kMuted{110, 110, 110};
-constexpr int kTextScale = 2;
+constexpr double kTextPx = 14.0;
+constexpr double kTitlePx = 16.0;
 constexpr int kPad = 16;
-constexpr int kBarWidth = 24;
+constexpr int kTitleBlock = 30;  // title line and the gap under it
+constexpr int kFisheyeMargin = 24;  // around the disc, for N, E, S, W
 constexpr int kMinBarHeight = 200;
-constexpr int kTickLength = 6;
 constexpr int kTargetSide = 512;  // magnify small fields to about this many pixels
+
+// Rings of zenith angle and the cardinal letters over a fisheye of side `side`
+// whose top-left corner is (x, y). Radius ∝ zenith angle; north up, east left.
+void draw_fisheye_grid(Canvas& canvas, double x, double y, double side) {
+  const Point c{x + side / 2.0, y + side / 2.0};
+  const double horizon = side / 2.0;
+  TextStyle ring_label;
+  ring_label.size_px = 11.0;
+  ring_label.valign = VAlign::kBaseline;
+  for (const int zenith_deg : {30, 60, 90}) {
+    const double r = horizon * zenith_deg / 90.0;
+    const bool edge = zenith_deg == 90;
+    canvas.stroke_circle(c, r, edge ? kInk : kWhite, 1.0, edge ? 0.0 : 4.0);
+    // Labelled where the ring crosses north-west (up and right), clear of the letters.
+    const double s = std::sqrt(0.5);
+    ring_label.colour = edge ? kInk : kWhite;
+    canvas.text({c.x + r * s + 3.0, c.y - r * s - 3.0}, std::to_string(zenith_deg) + "\xC2\xB0", ring_label);
+  }
+  TextStyle letter;
+  letter.size_px = 15.0;
+  letter.bold = true;
+  letter.halign = HAlign::kCentre;
+  letter.valign = VAlign::kMiddle;
+  const double off = horizon + kFisheyeMargin / 2.0;
+  canvas.text({c.x, c.y - off}, "N", letter);
+  canvas.text({c.x, c.y + off}, "S", letter);
+  canvas.text({c.x - off, c.y}, "E", letter);  // looking up, east is on the left
+  canvas.text({c.x + off, c.y}, "W", letter);
+}
 
 }  // namespace
 
-RgbImage render_scalar_map(const FloatImage& values, const std::vector<std::uint8_t>& mask,
-                           const ScalarMapStyle& style) {
+Canvas render_scalar_map(const FloatImage& values, const std::vector<std::uint8_t>& mask,
+                         const ScalarMapStyle& style) {
   const std::size_t count =
       static_cast<std::size_t>(values.width) * static_cast<std::size_t>(values.height);
   SKYLEAF_CHECK_MSG(values.width >= 0 && values.height >= 0 && values.channels >= 1 &&
@@ -61,67 +90,56 @@ RgbImage render_scalar_map(const FloatImage& values, const std::vector<std::uint
   if (valued == 0) note = "no values";
   else if (!have_data) note = "no values > 0";
 
-  const std::vector<AxisTick> ticks =
-      scale.log ? log_ticks(scale.lo, scale.hi, 5) : linear_ticks(scale.lo, scale.hi, 5);
-  int label_width = 0;
-  for (const AxisTick& t : ticks)
-    label_width = std::max(label_width, text_width(t.label, kTextScale));
-
-  // Layout: title; map | bar | tick labels | units (upright beside the bar when
-  // they fit its height); then footer lines: the note, and units too long to fit.
+  // Layout: title; map | colour bar (with the units upright beside it when they
+  // fit its height); then footer lines: the note, and units too long to fit.
   const int longer = std::max(values.width, values.height);
   const int zoom = longer == 0 ? 1 : std::clamp(kTargetSide / longer, 1, 16);
   const int map_w = values.width * zoom;
   const int map_h = values.height * zoom;
-  const int line = text_height(kTextScale);
-  const int top = kPad + (style.title.empty() ? 0 : line + 12);
-  const int bar_h = std::max(map_h, kMinBarHeight);
-  const int bar_x = kPad + map_w + (map_w > 0 ? 24 : 0);
-  const int label_x = bar_x + kBarWidth + kTickLength + 6;
-  const int units_x = label_x + label_width + 14;
-  const bool units_beside = text_width(style.units, kTextScale) <= bar_h;
+  const int margin = style.sky_fisheye ? kFisheyeMargin : 0;
+  const int map_x = kPad + margin;
+  const int map_y = kPad + (style.title.empty() ? 0 : kTitleBlock) + margin;
+  const int bar_top = map_y - margin;
+  const ColourBar bar = ColourBar::make(scale, 5, style.units, std::max(map_h + 2 * margin, kMinBarHeight));
+  const int bar_x = map_x + map_w + margin + (map_w > 0 ? 24 : 0);
   std::vector<std::string> footer;
   if (!note.empty()) footer.push_back(note);
-  if (!units_beside) footer.push_back("units: " + style.units);
-  int width = units_x + (style.units.empty() || !units_beside ? 0 : line) + kPad;
-  width = std::max(width, 2 * kPad + text_width(style.title, kTextScale));
-  for (const std::string& f : footer) width = std::max(width, 2 * kPad + text_width(f, kTextScale));
-  const int footer_y = top + bar_h + 10;
-  const int height =
-      top + bar_h + kPad + static_cast<int>(footer.size()) * text_line_height(kTextScale) + 4;
+  if (!style.units.empty() && !bar.units_fit()) footer.push_back("units: " + style.units);
+  const auto fit = [](double w) { return static_cast<int>(std::ceil(w)); };
+  int width = bar_x + fit(bar.width_px()) + kPad;
+  width = std::max(width, 2 * kPad + fit(text_width_px(style.title, kTitlePx, true)));
+  for (const std::string& f : footer) width = std::max(width, 2 * kPad + fit(text_width_px(f, kTextPx)));
+  const int line = static_cast<int>(std::round(kTextPx * 1.4));
+  const int footer_y = bar_top + bar.height_px + 12;
+  const int height = bar_top + bar.height_px + kPad + static_cast<int>(footer.size()) * line + 4;
 
-  RgbImage image = make_rgb_image(width, height, kWhite);
-  if (!style.title.empty())
-    draw_text(image, width / 2 - text_width(style.title, kTextScale) / 2, kPad, style.title, kInk,
-              kTextScale);
+  Canvas canvas(width, height, kWhite);
+  TextStyle text;
+  text.size_px = kTextPx;
+  text.colour = kInk;
+  canvas.title(style.title, kTitlePx, kPad);
 
+  // The field, magnified by whole pixels: a raster in every format.
+  const Rgb no_value = style.sky_fisheye ? kWhite : kNoValue;
+  RgbImage pixels = make_rgb_image(map_w, map_h, no_value);
   for (int y = 0; y < values.height; ++y)
     for (int x = 0; x < values.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(values.width) +
                             static_cast<std::size_t>(x);
-      const Rgb c = has_value(i) ? colormap_viridis(scale.fraction(value_at(i))) : kNoValue;
-      fill_rect(image, kPad + x * zoom, top + y * zoom, zoom, zoom, c);
+      const Rgb c = has_value(i) ? colormap_viridis(scale.fraction(value_at(i))) : no_value;
+      for (int dy = 0; dy < zoom; ++dy)
+        for (int dx = 0; dx < zoom; ++dx) pixels.set(x * zoom + dx, y * zoom + dy, c);
     }
+  canvas.image(pixels, map_x, map_y);
+  if (style.sky_fisheye && map_w > 0) draw_fisheye_grid(canvas, map_x, map_y, std::min(map_w, map_h));
 
-  // Colour bar, highest value on top, with ticks at the round values.
-  for (int r = 0; r < bar_h; ++r) {
-    const double f = 1.0 - static_cast<double>(r) / (bar_h - 1);
-    fill_rect(image, bar_x, top + r, kBarWidth, 1, colormap_viridis(f));
+  draw_colour_bar(canvas, bar_x, bar_top, bar);
+  for (std::size_t i = 0; i < footer.size(); ++i) {
+    text.colour = footer[i] == note ? kMuted : kInk;
+    canvas.text({static_cast<double>(kPad), static_cast<double>(footer_y) + static_cast<double>(i) * line}, footer[i],
+                text);
   }
-  draw_rect(image, bar_x - 1, top - 1, kBarWidth + 2, bar_h + 2, kInk);
-  for (const AxisTick& t : ticks) {
-    const double from_top = (1.0 - scale.fraction(t.value)) * (bar_h - 1);
-    const int y = top + static_cast<int>(std::lround(from_top));
-    draw_line(image, bar_x + kBarWidth, y, bar_x + kBarWidth + kTickLength, y, kInk);
-    draw_text(image, label_x, y - 7 * kTextScale / 2, t.label, kInk, kTextScale);
-  }
-  if (!style.units.empty() && units_beside)
-    draw_text_vertical(image, units_x, top + bar_h / 2 - text_width(style.units, kTextScale) / 2,
-                       style.units, kInk, kTextScale);
-  for (std::size_t i = 0; i < footer.size(); ++i)
-    draw_text(image, kPad, footer_y + static_cast<int>(i) * text_line_height(kTextScale), footer[i],
-              footer[i] == note ? kMuted : kInk, kTextScale);
-  return image;
+  return canvas;
 }
 
 }  // namespace skyleaf

@@ -6,7 +6,6 @@
 #include "skyleaf/core/error.h"
 #include "skyleaf/mesh/mesh_io.h"
 #include "skyleaf/report/plot.h"
-#include "skyleaf/report/png_io.h"
 #include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
@@ -175,7 +174,7 @@ std::string compare_json(const PlantComparison& c, const SkySource& sky, const C
   return j.dump(2) + "\n";
 }
 
-RgbImage compare_plot(const PlantComparison& c, const SkySource& sky) {
+Canvas compare_plot(const PlantComparison& c, const SkySource& sky) {
   double lo = 0.0, hi = 0.0;
   auto note = [&](double v) {
     if (!(v > 0.0) || !std::isfinite(v)) return;
@@ -241,7 +240,7 @@ std::vector<std::pair<std::string, std::vector<double>>> compare_face_properties
 
 std::vector<std::string> write_compare_outputs(const PlantComparison& c, const SkySource& sky,
                                                const CompareOptions& options, const std::string& out_dir,
-                                               const std::string& stem) {
+                                               const std::string& stem, PictureFormat picture_format) {
   make_directories(out_dir);
   const std::filesystem::path base(out_dir);
   std::vector<std::string> written;
@@ -251,9 +250,9 @@ std::vector<std::string> write_compare_outputs(const PlantComparison& c, const S
   const std::string ply = (base / (stem + ".compare.ply")).string();
   write_scored_ply(ply, c.mesh, compare_face_properties(c), true);
   written.push_back(ply);
-  const std::string png = (base / (stem + ".compare.png")).string();
-  write_png(png, compare_plot(c, sky));
-  written.push_back(png);
+  const std::string picture = (base / (stem + ".compare." + picture_extension(picture_format))).string();
+  compare_plot(c, sky).save(picture, picture_format);
+  written.push_back(picture);
   // The JSON last: its presence says the other files are complete.
   const std::string js = (base / (stem + ".compare.json")).string();
   write_text_atomically(js, compare_json(c, sky, options));

@@ -1,10 +1,10 @@
 #pragma once
 /// The files of `skyleaf compare` for one plant, each written atomically:
 /// OUT/<stem>.compare.csv (one row per leaf), OUT/<stem>.compare.json (per-baseline
-/// statistics), OUT/<stem>.compare.png (reference-vs-baseline scatter) and
+/// statistics), OUT/<stem>.compare.png (reference-vs-baseline scatter; or .svg, .pdf) and
 /// OUT/<stem>.compare.ply (the mesh with per-leaf relative differences per face).
 #include "skyleaf/score/compare.h"
-#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/report/canvas.h"
 #include "skyleaf/sky/sky_source.h"
 
 #include <string>
@@ -29,8 +29,8 @@ std::string compare_json(const PlantComparison& comparison, const SkySource& sky
 /// The scatter: per-leaf irradiance under the reference (x) against each baseline (y),
 /// one colour per baseline, with the 1:1 line; both axes logarithmic when the leaves'
 /// positive irradiances span more than two decades (zeros are then skipped and counted
-/// in the image).
-RgbImage compare_plot(const PlantComparison& comparison, const SkySource& sky);
+/// on the chart).
+Canvas compare_plot(const PlantComparison& comparison, const SkySource& sky);
 
 /// Per-face properties for the PLY, one value per triangle: receiver (1/0),
 /// reference_flux_w (the triangle's), then per baseline key K: K_flux_w (the
@@ -42,6 +42,7 @@ std::vector<std::pair<std::string, std::vector<double>>> compare_face_properties
 /// Throws IoError.
 std::vector<std::string> write_compare_outputs(const PlantComparison& comparison, const SkySource& sky,
                                                const CompareOptions& options, const std::string& out_dir,
-                                               const std::string& stem);
+                                               const std::string& stem,
+                                               PictureFormat picture_format = PictureFormat::kPng);
 
 }  // namespace skyleaf

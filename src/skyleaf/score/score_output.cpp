@@ -4,7 +4,6 @@
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/peak_memory.h"
-#include "skyleaf/report/png_io.h"
 #include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
@@ -170,7 +169,7 @@ std::vector<std::string> write_score_outputs(const PlantScore& s, const SkySourc
     PlantRenderStyle style;
     style.title = std::filesystem::path(s.plant_path).filename().string() + ": irradiance per triangle";
     style.units = sky.relative ? "Lz sr" : "W/m\xC2\xB2";
-    write_png(*out.render, render_plant(s.mesh, values, out.view, style));
+    render_plant(s.mesh, values, out.view, style).save(*out.render, out.render_format);
     written.push_back(*out.render);
   }
   const std::string summary = (base / (out.stem + ".summary.json")).string();

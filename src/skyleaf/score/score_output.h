@@ -1,7 +1,7 @@
 #pragma once
 /// The files of `skyleaf score` for one plant: OUT/<stem>.ply (the mesh with per-face
 /// results), OUT/<stem>.leaves.csv (one row per leaf), OUT/<stem>.summary.json, and
-/// optionally a false-colour PNG. Each is written atomically.
+/// optionally a false-colour picture (PNG, SVG or PDF). Each is written atomically.
 #include "skyleaf/report/plant_render.h"
 #include "skyleaf/score/score.h"
 
@@ -29,7 +29,8 @@ std::string score_summary_json(const PlantScore& score, const SkySource& sky, co
 struct ScoreOutputOptions {
   std::string out_dir;
   std::string stem;                   ///< output file names without extension
-  std::optional<std::string> render;  ///< PNG path to render to (none: no picture)
+  std::optional<std::string> render;  ///< picture path to render to (none: no picture)
+  PictureFormat render_format = PictureFormat::kPng;
   PlantView view;
 };
 

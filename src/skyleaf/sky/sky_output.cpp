@@ -3,7 +3,6 @@
 #include "skyleaf/core/atomic_file.h"
 #include "skyleaf/report/exr.h"
 #include "skyleaf/sky/lights_io.h"
-#include "skyleaf/report/png_io.h"
 #include "skyleaf/report/scalar_map.h"
 #include "skyleaf/sky/sky_map.h"
 #include "skyleaf/sky/sky_summary.h"
@@ -44,11 +43,12 @@ ExrMetadata map_metadata(const Sky& sky, const std::string& quantity, const std:
 
 }  // namespace
 
-std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& dir, int map_size) {
+std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& dir, int map_size,
+                                           PictureFormat preview_format) {
   make_directories(dir);
   const std::filesystem::path base(dir);
   std::vector<std::string> written;
-  auto path = [&](const char* name) { return (base / name).string(); };
+  auto path = [&](const std::string& name) { return (base / name).string(); };
 
   write_lights_csv(path("lights.csv"), {sky.lights, sky.conditions.relative});
   written.push_back(path("lights.csv"));
@@ -61,13 +61,13 @@ std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& di
   const SkyMap lights = render_lights_map(sky.lights, sky.options.lights, map_size);
   struct Map {
     const char* exr;
-    const char* png;
+    const char* preview;  // without the extension
     const SkyMap& map;
     const char* quantity;
   };
   const Map maps[] = {
-      {"sky_radiance.exr", "sky_radiance.png", radiance, "time-averaged sky radiance"},
-      {"sky_lights.exr", "sky_lights.png", lights, "radiance-equivalent E_k / Omega_k of each sky light"},
+      {"sky_radiance.exr", "sky_radiance", radiance, "time-averaged sky radiance"},
+      {"sky_lights.exr", "sky_lights", lights, "radiance-equivalent E_k / Omega_k of each sky light"},
   };
   for (const Map& m : maps) {
     write_exr(path(m.exr), m.map.image, map_metadata(sky, m.quantity, radiance_units));
@@ -76,8 +76,10 @@ std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& di
     style.title = std::string(m.quantity) + ", " + sky.conditions.model.name() + ", p = " +
                   std::to_string(sky.options.lights);
     style.units = rel ? "Lz" : "W/m\xC2\xB2/sr";
-    write_png(path(m.png), render_scalar_map(m.map.image, m.map.mask, style));
-    written.push_back(path(m.png));
+    style.sky_fisheye = true;
+    const std::string preview = path(std::string(m.preview) + "." + picture_extension(preview_format));
+    render_scalar_map(m.map.image, m.map.mask, style).save(preview, preview_format);
+    written.push_back(preview);
   }
   return written;
 }

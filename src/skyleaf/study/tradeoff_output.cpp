@@ -4,7 +4,6 @@
 #include "skyleaf/report/colormap.h"
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/report/plot.h"
-#include "skyleaf/report/png_io.h"
 #include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
@@ -121,7 +120,7 @@ std::string tradeoff_json(const TradeoffStudy& s) {
   return j.dump(2) + "\n";
 }
 
-RgbImage tradeoff_plot(const TradeoffStudy& s) {
+Canvas tradeoff_plot(const TradeoffStudy& s) {
   struct Panel {
     const char* name;
     std::function<double(const TradeoffPoint&)> error;
@@ -135,7 +134,7 @@ RgbImage tradeoff_plot(const TradeoffStudy& s) {
       {"|total canopy error|", [](const TradeoffPoint& p) { return std::abs(p.error.total); },
        [](const TradeoffPoint&) { return false; }},
   };
-  std::vector<RgbImage> images;
+  std::vector<Canvas> panels_drawn;
   for (const Panel& panel : panels) {
     std::vector<PlotSeries> series;
     // One series per m (the grid), one for the n sweep, one per baseline.
@@ -180,13 +179,24 @@ RgbImage tradeoff_plot(const TradeoffStudy& s) {
     style.log_x = style.log_y = true;
     style.width = 640;
     style.height = 520;
-    images.push_back(render_plot(series, style));
+    panels_drawn.push_back(render_plot(series, style));
   }
-  return join_horizontally(images);
+  int width = 0, height = 0;
+  for (const Canvas& c : panels_drawn) {
+    width += c.width();
+    height = std::max(height, c.height());
+  }
+  Canvas page(width, height);
+  int x = 0;
+  for (const Canvas& c : panels_drawn) {
+    page.paste(c, x, 0);
+    x += c.width();
+  }
+  return page;
 }
 
 std::vector<std::string> write_tradeoff_outputs(const TradeoffStudy& study, const std::string& dir,
-                                                const std::string& stem) {
+                                                const std::string& stem, PictureFormat picture_format) {
   make_directories(dir);
   const std::filesystem::path base(dir);
   std::vector<std::string> written;
@@ -196,9 +206,9 @@ std::vector<std::string> write_tradeoff_outputs(const TradeoffStudy& study, cons
   const std::string md = (base / (stem + "_study.md")).string();
   write_text_atomically(md, tradeoff_markdown(study));
   written.push_back(md);
-  const std::string png = (base / (stem + "_study.png")).string();
-  write_png(png, tradeoff_plot(study));
-  written.push_back(png);
+  const std::string picture = (base / (stem + "_study." + picture_extension(picture_format))).string();
+  tradeoff_plot(study).save(picture, picture_format);
+  written.push_back(picture);
   // The JSON last: its presence says the other files are complete.
   const std::string js = (base / (stem + "_study.json")).string();
   write_text_atomically(js, tradeoff_json(study));

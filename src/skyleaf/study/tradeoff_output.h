@@ -1,9 +1,9 @@
 #pragma once
 /// What `skyleaf study` writes for a TradeoffStudy: a CSV with one row per point, a
-/// Markdown report, a JSON summary and a PNG of error against time (median, p95 and
+/// Markdown report, a JSON summary and a picture (PNG, SVG or PDF) of error against time (median, p95 and
 /// total canopy error, one panel each) with the Pareto fronts marked and the
 /// baselines as points of their own.
-#include "skyleaf/report/rgb_image.h"
+#include "skyleaf/report/canvas.h"
 #include "skyleaf/study/tradeoff_study.h"
 
 #include <string>
@@ -24,10 +24,13 @@ std::string tradeoff_markdown(const TradeoffStudy& study);
 std::string tradeoff_json(const TradeoffStudy& study);
 
 /// Three log–log panels of error (median, p95, |total|) against seconds.
-RgbImage tradeoff_plot(const TradeoffStudy& study);
+/// Side by side on one page, each panel a vector chart.
+Canvas tradeoff_plot(const TradeoffStudy& study);
 
-/// Writes DIR/STEM_study.{csv,md,json,png} atomically; returns the paths.
+/// Writes DIR/STEM_study.{csv,md,json} and the picture DIR/STEM_study.{png,svg,pdf}
+/// atomically; returns the paths.
 std::vector<std::string> write_tradeoff_outputs(const TradeoffStudy& study, const std::string& dir,
-                                                const std::string& stem);
+                                                const std::string& stem,
+                                                PictureFormat picture_format = PictureFormat::kPng);
 
 }  // namespace skyleaf
