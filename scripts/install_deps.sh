@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenmesh-dev libglm-dev libopenexr-dev libtbb-dev
   libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev
+  libcairo2-dev fonts-dejavu-core
   "$@"
 )
 
