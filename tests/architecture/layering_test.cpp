@@ -124,6 +124,7 @@ TEST(Architecture, EachThirdPartyLibraryBehindOneFile) {
       {R"(#include\s*<(Imf|Imath|OpenEXR/))", {"report/exr.cpp"}},
       {R"(#include\s*<OpenMesh/)", {"mesh/mesh_io_openmesh.cpp"}},
       {R"(#include\s*<png\.h>)", {"report/png_io.cpp"}},
+      {R"(#include\s*<openssl/)", {"core/sha256.cpp"}},
   };
   for (const auto& [pattern, owners] : rules) {
     const std::regex re(pattern);

@@ -2,94 +2,63 @@
 
 #include "skyleaf/core/error.h"
 
+#include <openssl/err.h>
+#include <openssl/evp.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <memory>
+#include <vector>
 
 namespace skyleaf {
 namespace {
 
-constexpr uint32_t kRound[64] = {
-    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+// OpenSSL only fails here on allocation or a broken build, not on any input; the
+// message carries OpenSSL's own reason so such a failure can be diagnosed.
+[[noreturn]] void openssl_failed(const char* call) {
+  char reason[256] = "no OpenSSL error queued";
+  if (const unsigned long code = ERR_get_error()) ERR_error_string_n(code, reason, sizeof reason);
+  throw IoError(std::string("SHA-256: ") + call + " failed: " + reason);
+}
 
-inline uint32_t rotr(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+// 64 KiB: large enough that the per-call cost vanishes, small enough to stay in cache.
+constexpr std::size_t kFileChunkBytes = std::size_t{1} << 16;
 
 }  // namespace
 
-Sha256::Sha256()
-    : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
+struct Sha256::Context {
+  EVP_MD_CTX* md = nullptr;
+  ~Context() { EVP_MD_CTX_free(md); }
+};
 
-void Sha256::block(const uint8_t* p) {
-  uint32_t w[64];
-  for (int t = 0; t < 16; ++t)
-    w[t] = (uint32_t(p[4 * t]) << 24) | (uint32_t(p[4 * t + 1]) << 16) | (uint32_t(p[4 * t + 2]) << 8) | p[4 * t + 3];
-  for (int t = 16; t < 64; ++t) {
-    const uint32_t s0 = rotr(w[t - 15], 7) ^ rotr(w[t - 15], 18) ^ (w[t - 15] >> 3);
-    const uint32_t s1 = rotr(w[t - 2], 17) ^ rotr(w[t - 2], 19) ^ (w[t - 2] >> 10);
-    w[t] = w[t - 16] + s0 + w[t - 7] + s1;
-  }
-  uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], h = h_[7];
-  for (int t = 0; t < 64; ++t) {
-    const uint32_t t1 = h + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + kRound[t] + w[t];
-    const uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
-    h = g;
-    g = f;
-    f = e;
-    e = d + t1;
-    d = c;
-    c = b;
-    b = a;
-    a = t1 + t2;
-  }
-  h_[0] += a;
-  h_[1] += b;
-  h_[2] += c;
-  h_[3] += d;
-  h_[4] += e;
-  h_[5] += f;
-  h_[6] += g;
-  h_[7] += h;
+Sha256::Sha256() : context_(std::make_unique<Context>()) {
+  context_->md = EVP_MD_CTX_new();
+  if (context_->md == nullptr) openssl_failed("EVP_MD_CTX_new");
+  if (EVP_DigestInit_ex(context_->md, EVP_sha256(), nullptr) != 1) openssl_failed("EVP_DigestInit_ex");
 }
 
+Sha256::~Sha256() = default;
+Sha256::Sha256(Sha256&&) noexcept = default;
+Sha256& Sha256::operator=(Sha256&&) noexcept = default;
+
 void Sha256::update(const void* data, std::size_t bytes) {
-  const auto* p = static_cast<const uint8_t*>(data);
-  total_bytes_ += bytes;
-  if (buffered_ > 0) {
-    const std::size_t take = std::min(bytes, 64 - buffered_);
-    std::memcpy(buffer_.data() + buffered_, p, take);
-    buffered_ += take;
-    p += take;
-    bytes -= take;
-    if (buffered_ < 64) return;
-    block(buffer_.data());
-    buffered_ = 0;
-  }
-  for (; bytes >= 64; p += 64, bytes -= 64) block(p);
-  std::memcpy(buffer_.data(), p, bytes);
-  buffered_ = bytes;
+  SKYLEAF_CHECK_MSG(context_, "Sha256::update on a moved-from hash");
+  if (EVP_DigestUpdate(context_->md, data, bytes) != 1) openssl_failed("EVP_DigestUpdate");
 }
 
 std::string Sha256::hex_digest() {
-  const uint64_t bits = total_bytes_ * 8;
-  const uint8_t one = 0x80;
-  update(&one, 1);
-  const uint8_t zero = 0;
-  while (buffered_ != 56) update(&zero, 1);
-  uint8_t length[8];
-  for (int i = 0; i < 8; ++i) length[i] = static_cast<uint8_t>(bits >> (56 - 8 * i));
-  update(length, 8);
+  SKYLEAF_CHECK_MSG(context_, "Sha256::hex_digest on a moved-from hash");
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_DigestFinal_ex(context_->md, digest, &length) != 1) openssl_failed("EVP_DigestFinal_ex");
+  SKYLEAF_CHECK(length == 32);
   static const char* digits = "0123456789abcdef";
   std::string hex;
-  for (uint32_t v : h_)
-    for (int shift = 28; shift >= 0; shift -= 4) hex += digits[(v >> shift) & 0xf];
+  hex.reserve(2 * length);
+  for (unsigned int i = 0; i < length; ++i) {
+    hex += digits[digest[i] >> 4];
+    hex += digits[digest[i] & 0xf];
+  }
   return hex;
 }
 
@@ -104,14 +73,17 @@ FileDigest digest_file(const std::string& path) {
   if (!f) throw IoError("cannot read '" + path + "': " + std::strerror(errno));
   Sha256 h;
   FileDigest d;
-  std::unique_ptr<char[]> buffer(new char[1 << 16]);
+  std::vector<char> buffer(kFileChunkBytes);
   for (;;) {
-    const std::size_t n = std::fread(buffer.get(), 1, 1 << 16, f.get());
-    h.update(buffer.get(), n);
+    const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), f.get());
+    // A directory opens but fails to read (EISDIR); so does a file on a failing disk.
+    // errno is read before any other call can overwrite it.
+    if (n < buffer.size() && std::ferror(f.get()))
+      throw IoError("cannot read '" + path + "': " + std::strerror(errno));
+    h.update(buffer.data(), n);
     d.bytes += n;
-    if (n < (1 << 16)) break;
+    if (n < buffer.size()) break;
   }
-  if (std::ferror(f.get())) throw IoError("cannot read '" + path + "'");
   d.sha256 = h.hex_digest();
   return d;
 }

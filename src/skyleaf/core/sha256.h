@@ -1,27 +1,29 @@
 #pragma once
 /// SHA-256 (FIPS 180-4), for the batch manifest: what each output was made from and
-/// what it holds. Small and dependency-free; not constant-time (no secrets here).
-#include <array>
+/// what it holds. Computed by OpenSSL's libcrypto (EVP interface), which is tested and
+/// several times faster than a portable loop; its headers stay inside sha256.cpp.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace skyleaf {
 
 /// Incremental SHA-256: update() any number of times, then hex_digest() once.
+/// Movable, not copyable (it owns an OpenSSL digest context).
 class Sha256 {
  public:
   Sha256();
+  ~Sha256();
+  Sha256(Sha256&&) noexcept;
+  Sha256& operator=(Sha256&&) noexcept;
   void update(const void* data, std::size_t bytes);
   /// The 64 lowercase hex digits of the digest. Finishes the hash: no update() after.
   std::string hex_digest();
 
  private:
-  void block(const uint8_t* p);
-  std::array<uint32_t, 8> h_;
-  std::array<uint8_t, 64> buffer_{};
-  std::size_t buffered_ = 0;
-  uint64_t total_bytes_ = 0;
+  struct Context;  // wraps EVP_MD_CTX, so that this header needs no OpenSSL header
+  std::unique_ptr<Context> context_;
 };
 
 /// SHA-256 of a byte string, hex.
@@ -33,7 +35,7 @@ struct FileDigest {
   std::string sha256;  ///< hex
 };
 
-/// Reads the file in blocks. Throws IoError if it cannot be opened or read.
+/// Reads the file in blocks. Throws IoError naming the file if it cannot be opened or read.
 FileDigest digest_file(const std::string& path);
 
 }  // namespace skyleaf
