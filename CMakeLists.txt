@@ -27,6 +27,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: SHA-256 of batch manifests
+find_package(date REQUIRED)     # calendar arithmetic and IANA time zones (system tzdata)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -125,6 +125,9 @@ TEST(Architecture, EachThirdPartyLibraryBehindOneFile) {
       {R"(#include\s*<OpenMesh/)", {"mesh/mesh_io_openmesh.cpp"}},
       {R"(#include\s*<png\.h>)", {"report/png_io.cpp"}},
       {R"(#include\s*<openssl/)", {"core/sha256.cpp"}},
+      // date's two parts: the header-only calendar and the compiled tz database reader.
+      {R"(#include\s*<date/date\.h>)", {"core/utc_time.cpp"}},
+      {R"(#include\s*<date/tz\.h>)", {"core/time_zone.cpp"}},
   };
   for (const auto& [pattern, owners] : rules) {
     const std::regex re(pattern);

@@ -107,6 +107,27 @@ TEST(UtcTime, RejectsMalformedTextSayingWhatWasExpected) {
   expect_rejected("2024-01-01Z", "'T' or a space");
 }
 
+TEST(UtcTime, IsoTimeTellsWhetherAnOffsetWasGiven) {
+  EXPECT_FALSE(parse_iso_time("2026-06-21").has_offset);
+  EXPECT_FALSE(parse_iso_time("2026-06-21T12:00:00.5").has_offset);
+  EXPECT_TRUE(parse_iso_time("2026-06-21T12:00Z").has_offset);
+  EXPECT_TRUE(parse_iso_time("2026-06-21T14:00+02:00").has_offset);
+  EXPECT_EQ(parse_iso_time("2026-06-21T14:00+02:00").time.unix_seconds, unix_of("2026-06-21T12:00Z"));
+}
+
+TEST(UtcTime, CalendarCoversTheYearsOfDateLibrary) {
+  // date::year holds -32767..32767: the first and last second of that range convert,
+  // one second beyond does not (rather than wrapping to a wrong year).
+  const double first = from_civil({-32767, 1, 1, 0, 0, 0.0}).unix_seconds;
+  const double last = from_civil({32767, 12, 31, 23, 59, 59.0}).unix_seconds;
+  EXPECT_EQ(to_civil(UtcTime{first}).year, -32767);
+  EXPECT_EQ(to_civil(UtcTime{last}).year, 32767);
+  EXPECT_THROW(to_civil(UtcTime{first - 1.0}), InputError);
+  EXPECT_THROW(to_civil(UtcTime{last + 1.0}), InputError);
+  EXPECT_THROW(from_civil({32768, 1, 1, 0, 0, 0.0}), InputError);
+  EXPECT_THROW(from_civil({2024, 257, 1, 0, 0, 0.0}), InputError);  // no truncation to month 1
+}
+
 TEST(UtcTime, ErrorNamesThePosition) {
   EXPECT_NE(parse_error("2024-13-01").find("at character 6"), std::string::npos);
 }

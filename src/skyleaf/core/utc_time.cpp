@@ -2,6 +2,9 @@
 
 #include "skyleaf/core/error.h"
 
+#include <date/date.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -10,60 +13,32 @@
 namespace skyleaf {
 namespace {
 
+using std::chrono::milliseconds;
+
 constexpr std::int64_t kSecondsPerDay = 86400;
 // Julian day of 1970-01-01T00:00:00Z.
 constexpr double kUnixEpochJulianDay = 2440587.5;
-// |unix_seconds| beyond this (about ±3 million years) would overflow the day arithmetic.
-constexpr double kMaxAbsUnixSeconds = 1e14;
 
-constexpr bool is_leap_year(std::int64_t y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+// date::year holds -32767..32767; instants outside those years have no calendar fields.
+constexpr double kMinUnixSeconds = static_cast<double>(
+    date::sys_seconds{date::sys_days{date::year::min() / 1 / 1}}.time_since_epoch().count());
+constexpr double kMaxUnixSeconds = static_cast<double>(
+    (date::sys_seconds{date::sys_days{date::year::max() / 12 / 31}} + date::days{1}).time_since_epoch().count() - 1);
 
-constexpr int days_in_month(std::int64_t y, int m) {
-  constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  return m == 2 && is_leap_year(y) ? 29 : kDays[m - 1];
+int days_in_month(int y, int m) {
+  return static_cast<int>(static_cast<unsigned>((date::year{y} / m / date::last).day()));
 }
 
-// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil). Integer
-// arithmetic on 400-year eras, so it is exact for every year, including before 1970.
-constexpr std::int64_t days_from_civil(std::int64_t y, int m, int d) {
-  y -= m <= 2 ? 1 : 0;
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const std::int64_t yoe = y - era * 400;                                   // [0, 399]
-  const std::int64_t doy = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + d - 1;  // [0, 365]
-  const std::int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;           // [0, 146096]
-  return era * 146097 + doe - 719468;
+std::int64_t days_from_civil(int y, int m, int d) {
+  return date::sys_days{date::year{y} / m / d}.time_since_epoch().count();
 }
 
-struct Date {
-  std::int64_t year;
-  int month, day;
-};
-
-// Inverse of days_from_civil (H. Hinnant's civil_from_days).
-constexpr Date civil_from_days(std::int64_t z) {
-  z += 719468;
-  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const std::int64_t doe = z - era * 146097;                             // [0, 146096]
-  const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;  // [0, 399]
-  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);      // [0, 365]
-  const std::int64_t mp = (5 * doy + 2) / 153;                           // [0, 11]
-  const int d = static_cast<int>(doy - (153 * mp + 2) / 5 + 1);
-  const int m = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
-  return {yoe + era * 400 + (m <= 2 ? 1 : 0), m, d};
-}
-
-static_assert(days_from_civil(1970, 1, 1) == 0);
-static_assert(days_from_civil(2000, 3, 1) == 11017);
-static_assert(civil_from_days(-719162).year == 1);  // 0001-01-01
-
-// Floor division, so times before 1970 fall on the right day.
-constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  const std::int64_t q = a / b;
-  return (a % b != 0 && (a < 0) != (b < 0)) ? q - 1 : q;
+date::year_month_day civil_from_days(std::int64_t days) {
+  return date::year_month_day{date::sys_days{date::days{days}}};
 }
 
 void require_finite(UtcTime t, const char* what) {
-  if (!std::isfinite(t.unix_seconds) || std::fabs(t.unix_seconds) > kMaxAbsUnixSeconds) {
+  if (!(t.unix_seconds >= kMinUnixSeconds && t.unix_seconds <= kMaxUnixSeconds)) {  // NaN fails too
     std::ostringstream os;
     os << what << ": time " << t.unix_seconds << " s since 1970 is not finite or out of range";
     throw InputError(os.str());
@@ -75,7 +50,7 @@ class IsoParser {
  public:
   explicit IsoParser(const std::string& text) : text_(text) {}
 
-  UtcTime parse() {
+  IsoTime parse() {
     const int year = number(4, 1, 9999, "a 4-digit year 0001..9999");
     expect('-', "'-' after the year");
     const int month = number(2, 1, 12, "a 2-digit month 01..12");
@@ -109,7 +84,7 @@ class IsoParser {
       seconds -= utc_offset_seconds(next);
     }
     if (!at_end()) fail("the end of the text");
-    return UtcTime{static_cast<double>(seconds) + fraction};
+    return IsoTime{UtcTime{static_cast<double>(seconds) + fraction}, has_offset_};
   }
 
  private:
@@ -161,6 +136,7 @@ class IsoParser {
   // lists what may follow the time read so far, for the error message.
   std::int64_t utc_offset_seconds(const char* expected) {
     if (at_end()) return 0;
+    has_offset_ = true;
     if (peek() == 'Z') {
       ++pos_;
       return 0;
@@ -175,32 +151,22 @@ class IsoParser {
 
   const std::string& text_;
   std::size_t pos_ = 0;
+  bool has_offset_ = false;
 };
 
 }  // namespace
 
-UtcTime parse_utc_time(const std::string& text) { return IsoParser(text).parse(); }
+IsoTime parse_iso_time(const std::string& text) { return IsoParser(text).parse(); }
+
+UtcTime parse_utc_time(const std::string& text) { return parse_iso_time(text).time; }
 
 std::string format_utc_time(UtcTime t) {
   require_finite(t, "format_utc_time");
   // Whole milliseconds in integers, so rounding can never print "60" seconds.
-  const auto ms = static_cast<std::int64_t>(std::llround(t.unix_seconds * 1000.0));
-  const std::int64_t days = floor_div(ms, kSecondsPerDay * 1000);
-  const std::int64_t ms_of_day = ms - days * kSecondsPerDay * 1000;
-  const Date date = civil_from_days(days);
-  const auto s = static_cast<int>(ms_of_day / 1000);
-  const auto milli = static_cast<int>(ms_of_day % 1000);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%04lld-%02d-%02dT%02d:%02d:%02d",
-                static_cast<long long>(date.year), date.month, date.day, s / 3600, s / 60 % 60,
-                s % 60);
-  std::string out = buf;
-  if (milli != 0) {
-    std::snprintf(buf, sizeof buf, ".%03d", milli);
-    std::string frac = buf;
-    while (frac.back() == '0') frac.pop_back();
-    out += frac;
-  }
+  const date::sys_time<milliseconds> ms{milliseconds{std::llround(t.unix_seconds * 1000.0)}};
+  if (ms.time_since_epoch().count() % 1000 == 0) return date::format("%FT%TZ", date::floor<std::chrono::seconds>(ms));
+  std::string out = date::format("%FT%T", ms);  // "….SS.mmm"
+  while (out.back() == '0') out.pop_back();
   return out + "Z";
 }
 
@@ -222,22 +188,25 @@ CivilTime to_civil(UtcTime t) {
   }
   const double whole = std::floor(second_of_day);
   const auto s = static_cast<int>(whole);
-  const Date date = civil_from_days(days);
+  const date::year_month_day ymd = civil_from_days(days);
   SKYLEAF_CHECK(s >= 0 && s < kSecondsPerDay);
-  return CivilTime{static_cast<int>(date.year), date.month, date.day, s / 3600, s / 60 % 60,
+  return CivilTime{static_cast<int>(ymd.year()), static_cast<int>(static_cast<unsigned>(ymd.month())),
+                   static_cast<int>(static_cast<unsigned>(ymd.day())), s / 3600, s / 60 % 60,
                    s % 60 + (second_of_day - whole)};
 }
 
 UtcTime from_civil(const CivilTime& c) {
-  const bool date_ok = c.month >= 1 && c.month <= 12 && c.day >= 1 &&
-                       c.day <= days_in_month(c.year, c.month);
+  // Range checks before any date type: date::year and date::month silently truncate.
+  const bool date_ok = c.year >= static_cast<int>(date::year::min()) &&
+                       c.year <= static_cast<int>(date::year::max()) && c.month >= 1 &&
+                       c.month <= 12 && c.day >= 1 && c.day <= days_in_month(c.year, c.month);
   const bool time_ok = c.hour >= 0 && c.hour <= 23 && c.minute >= 0 && c.minute <= 59 &&
                        std::isfinite(c.second) && c.second >= 0.0 && c.second < 60.0;
   if (!date_ok || !time_ok) {
     std::ostringstream os;
     os << "invalid civil time " << c.year << "-" << c.month << "-" << c.day << " " << c.hour << ":"
        << c.minute << ":" << c.second
-       << ": expected month 1..12, a day that exists in that month, hour 0..23, minute 0..59 and "
+       << ": expected year -32767..32767, month 1..12, a day that exists in that month, hour 0..23, minute 0..59 and "
           "second in [0, 60)";
     throw InputError(os.str());
   }

@@ -1,5 +1,7 @@
 #pragma once
-/// UTC instants: parsing ISO 8601 text and converting to Julian days.
+/// UTC instants: parsing ISO 8601 text and converting to Julian days. The calendar
+/// arithmetic is Howard Hinnant's date library (kept out of this header); the parser is
+/// ours, for its strictness and its messages that say what was expected where.
 #include <string>
 
 namespace skyleaf {
@@ -15,8 +17,18 @@ struct UtcTime {
 /// Years 1..9999. Throws InputError naming the text and what was expected.
 UtcTime parse_utc_time(const std::string& text);
 
+/// What the ISO 8601 text said: the instant, and whether it carried `Z` or an offset (when
+/// not, `time` holds the wall-clock fields read as UTC, for a caller that knows the zone).
+struct IsoTime {
+  UtcTime time;
+  bool has_offset = false;
+};
+/// parse_utc_time, also telling whether the text gave its offset.
+IsoTime parse_iso_time(const std::string& text);
+
 /// ISO 8601 in UTC: `YYYY-MM-DDTHH:MM:SSZ` (fractional seconds when not whole, rounded to the
-/// millisecond, trailing zeros dropped). Throws InputError for a non-finite time.
+/// millisecond, trailing zeros dropped). Throws InputError for a non-finite time or one
+/// outside the years -32767..32767.
 std::string format_utc_time(UtcTime t);
 
 /// Julian day (UT) of an instant.
@@ -28,7 +40,7 @@ struct CivilTime {
   double second;
 };
 /// Calendar fields (UTC, proleptic Gregorian) of an instant. Throws InputError for a
-/// non-finite time.
+/// non-finite time or one outside the years -32767..32767.
 CivilTime to_civil(UtcTime t);
 /// The instant of calendar fields (UTC). Throws InputError for a month, day, hour, minute or
 /// second that does not exist (e.g. April 31, Feb 29 of a common year, second >= 60).
