@@ -1,8 +1,17 @@
 #include "sky_options.h"
 
 #include <skyleaf/core/error.h>
+#include <skyleaf/core/time_zone.h>
 
 namespace skyleaf::cli {
+namespace {
+
+// A time flag's instant: UTC or its own offset, or local time in --tz.
+UtcTime time_flag(const std::string& text, const std::string& tz) {
+  return tz.empty() ? parse_utc_time(text) : parse_zone_local_time(text, tz);
+}
+
+}  // namespace
 
 void add_sky_flags(CLI::App& app, SkyFlags& f) {
   const std::string place = "Place";
@@ -16,6 +25,8 @@ void add_sky_flags(CLI::App& app, SkyFlags& f) {
   app.add_option("--at", f.at, "one instant, ISO 8601 (UTC unless an offset is given)")->group(time);
   app.add_option("--from", f.from, "start of a span, ISO 8601")->group(time);
   app.add_option("--to", f.to, "end of a span, ISO 8601")->group(time);
+  app.add_option("--tz", f.tz, "IANA time zone (e.g. Europe/Amsterdam) of --at/--from/--to, given without offset")
+      ->group(time);
   app.add_option("--steps", f.steps, "time steps over a span (midpoint rule)")->group(time);
   app.add_option("--time-rule", f.time_rule, "midpoint (default) or left (the paper's loop)")->group(time);
   app.add_option("--sun-zenith", f.sun_zenith_deg, "a fixed sun: zenith angle, degrees")->group(time);
@@ -62,6 +73,8 @@ void resolve_sky_flags(const SkyFlags& f, SkyConditions& c, DiscretizeOptions& o
     throw InputError("--sun-zenith/--sun-azimuth fix the sun; they cannot be combined with --at, --from or --to");
   if (!f.at.empty() && span) throw InputError("--at names one instant; it cannot be combined with --from/--to");
   if (span && (f.from.empty() || f.to.empty())) throw InputError("a span needs both --from and --to");
+  if (!f.tz.empty() && !span && f.at.empty())
+    throw InputError("--tz " + f.tz + " gives the zone of --at or --from/--to; it needs one of them");
   if (fixed) {
     if (!f.sun_zenith_deg) throw InputError("--sun-azimuth needs --sun-zenith");
     c.timing = SunTiming::kFixed;
@@ -69,11 +82,11 @@ void resolve_sky_flags(const SkyFlags& f, SkyConditions& c, DiscretizeOptions& o
     c.sun_azimuth_rad = deg_to_rad(f.sun_azimuth_deg.value_or(180.0));
   } else if (!f.at.empty()) {
     c.timing = SunTiming::kInstant;
-    c.at = parse_utc_time(f.at);
+    c.at = time_flag(f.at, f.tz);
   } else {
     c.timing = SunTiming::kSpan;
-    c.from = parse_utc_time(span ? f.from : kDefaultFrom);
-    c.to = parse_utc_time(span ? f.to : kDefaultTo);
+    c.from = span ? time_flag(f.from, f.tz) : parse_utc_time(kDefaultFrom);
+    c.to = span ? time_flag(f.to, f.tz) : parse_utc_time(kDefaultTo);
   }
   o = f.discretize;
   o.rule = parse_excitance_rule(f.excitance);

@@ -19,6 +19,7 @@ struct SkyFlags {
   double pressure_mbar = 0.0;
   double temperature_c = 12.0;
   std::string at, from, to;
+  std::string tz;  ///< IANA zone of --at/--from/--to ("" = they are UTC or carry an offset)
   int steps = 100;
   std::string time_rule = "midpoint";
   std::optional<double> sun_zenith_deg, sun_azimuth_deg;

@@ -91,6 +91,29 @@ TEST(CliSky, BadInputGetsExitCodeTwoAndNoFiles) {
   expect_bad_input({"sky", "--no-such-flag"}, "no-such-flag");
 }
 
+TEST(CliSky, TimeZoneMakesTheTimesLocal) {
+  test::TempDir dir;
+  const auto at_of = [&](std::vector<std::string> args) {
+    const std::string out = dir / ("sky" + std::to_string(args.size()) + args.back());
+    args.insert(args.begin(), {"sky", "-q", "--lights", "4", "--map-size", "16", "-o", out});
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return nlohmann::json::parse(test::read_file(out + "/sky.json"))["inputs"]["at"].get<std::string>();
+  };
+  EXPECT_EQ(at_of({"--at", "2026-06-21T12:00", "--tz", "Europe/Amsterdam"}), "2026-06-21T10:00:00Z");
+  EXPECT_EQ(at_of({"--at", "2026-12-21T12:00", "--tz", "Europe/Amsterdam"}), "2026-12-21T11:00:00Z");
+}
+
+TEST(CliSky, TimeZoneErrorsAreBadInput) {
+  expect_bad_input({"sky", "--at", "2026-06-21T12:00", "--tz", "Mars/Olympus_Mons"}, "\"Mars/Olympus_Mons\"");
+  expect_bad_input({"sky", "--at", "2026-06-21T12:00+02:00", "--tz", "Europe/Amsterdam"}, "has its own UTC offset");
+  expect_bad_input({"sky", "--at", "2026-03-29T02:30", "--tz", "Europe/Amsterdam"}, "does not exist in Europe/Amsterdam");
+  expect_bad_input({"sky", "--at", "2026-10-25T02:30", "--tz", "Europe/Amsterdam"}, "happens twice");
+  expect_bad_input({"sky", "--from", "2026-06-21T06:00", "--to", "2026-06-21T18:00Z", "--tz", "Europe/Amsterdam"},
+                   "has its own UTC offset");
+  expect_bad_input({"sky", "--tz", "Europe/Amsterdam"}, "needs one of them");
+}
+
 TEST(CliSky, MissingOutputAndUnknownCommandAreBadInput) {
   EXPECT_EQ(run({"sky"}).code, 2);
   EXPECT_EQ(run({"frobnicate"}).code, 2);
