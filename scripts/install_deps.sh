@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenmesh-dev libglm-dev libopenexr-dev libtbb-dev
-  libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev
+  libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev libssl-dev libhowardhinnant-date-dev tzdata
   "$@"
 )
 
