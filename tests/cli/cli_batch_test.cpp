@@ -28,6 +28,19 @@ nlohmann::json batch_summary(const std::string& out) {
   return nlohmann::json::parse(test::read_file(out + "/batch.json"))["summary"];
 }
 
+TEST(CliBatch, TzColumnMakesTheRowsTimeLocal) {
+  // Noon in Amsterdam in summer is 10:00 UTC: both rows score under the same sun.
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  test::write_text(dir / "jobs.csv", "id,plant,lights,at,tz\nlocal," + rosette + ",16,2026-06-21T12:00,Europe/Amsterdam\nutc," +
+                                         rosette + ",16,2026-06-21T10:00Z,\nnowhere," + rosette +
+                                         ",16,2026-06-21T12:00,Mars/Olympus_Mons\n");
+  const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"});
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("unknown time zone \"Mars/Olympus_Mons\""), std::string::npos) << b.err;
+  EXPECT_EQ(test::read_file(dir / "out/rows/local/rosette.leaves.csv"), test::read_file(dir / "out/rows/utc/rosette.leaves.csv"));
+}
+
 TEST(CliBatch, EachRowEqualsSkyleafScoreAlone) {
   test::TempDir dir;
   const std::string rosette = test::bundled_plant("rosette.obj");
