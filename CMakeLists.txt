@@ -28,6 +28,8 @@ find_package(PkgConfig REQUIRED)
 # Every picture (charts, sky maps, plant renders) is drawn by Cairo: src/skyleaf/report/canvas.cpp.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # libcrypto: SHA-256 of batch manifests
+find_package(date REQUIRED)     # calendar arithmetic and IANA time zones (system tzdata)
 
 add_subdirectory(src)
 add_subdirectory(apps)
