@@ -79,7 +79,7 @@ TEST(TimeZone, TextWithItsOwnOffsetIsRefused) {
     EXPECT_NE(message.find("has its own UTC offset"), std::string::npos) << message;
   }
   // Malformed text keeps the parser's message.
-  EXPECT_NE(local_error("2026-13-01", "Europe/Amsterdam").find("a 2-digit month 01..12"), std::string::npos);
+  EXPECT_NE(local_error("2026-13-01", "Europe/Amsterdam").find("month 13 is outside 01..12"), std::string::npos);
 }
 
 TEST(TimeZone, FormatsOffsets) {

@@ -27,7 +27,7 @@ void expect_rejected(const std::string& text, const std::string& expected_fragme
   const std::string message = parse_error(text);
   ASSERT_FALSE(message.empty()) << "accepted \"" << text << "\"";
   EXPECT_NE(message.find("\"" + text + "\""), std::string::npos) << message;
-  EXPECT_NE(message.find("expected " + expected_fragment), std::string::npos) << message;
+  EXPECT_NE(message.find(expected_fragment), std::string::npos) << message;
 }
 
 TEST(UtcTime, ParsesKnownInstants) {
@@ -66,45 +66,32 @@ TEST(UtcTime, AcceptsLeapDaysOnlyInLeapYears) {
   EXPECT_NO_THROW(parse_utc_time("2000-02-29"));
   EXPECT_NO_THROW(parse_utc_time("2024-02-29T23:59:59Z"));
   EXPECT_NO_THROW(parse_utc_time("0004-02-29"));
-  expect_rejected("1900-02-29", "a 2-digit day 01..28");
-  expect_rejected("2023-02-29", "a 2-digit day 01..28");
-  expect_rejected("2100-02-29", "a 2-digit day 01..28");
-  expect_rejected("2024-02-30", "a 2-digit day 01..29");
+  expect_rejected("1900-02-29", "day 29 does not exist (1900-02 has 28 days)");
+  expect_rejected("2023-02-29", "day 29 does not exist (2023-02 has 28 days)");
+  expect_rejected("2100-02-29", "day 29 does not exist (2100-02 has 28 days)");
+  expect_rejected("2024-02-30", "day 30 does not exist (2024-02 has 29 days)");
 }
 
-TEST(UtcTime, RejectsMalformedTextSayingWhatWasExpected) {
-  expect_rejected("", "a 4-digit year");
-  expect_rejected("0000-01-01", "a 4-digit year 0001..9999");
-  expect_rejected("10000-01-01", "'-' after the year");
-  expect_rejected("24-01-01", "a 4-digit year");
-  expect_rejected("2024-1-01", "a 2-digit month");
-  expect_rejected("2024-13-01", "a 2-digit month 01..12");
-  expect_rejected("2024-00-10", "a 2-digit month 01..12");
-  expect_rejected("2024-04-31", "a 2-digit day 01..30");
-  expect_rejected("2024-06-00", "a 2-digit day 01..30");
-  expect_rejected("2024-01-32", "a 2-digit day 01..31");
-  expect_rejected("2024/01/01", "'-' after the year");
-  expect_rejected("2024-01-01x", "'T' or a space");
-  expect_rejected("2024-01-01T", "a 2-digit hour");
-  expect_rejected("2024-01-01T24:00:00", "a 2-digit hour 00..23");
-  expect_rejected("2024-01-01T24:00", "a 2-digit hour 00..23");
-  expect_rejected("2024-01-01T12", "':' after the hour");
-  expect_rejected("2024-01-01T12:60", "a 2-digit minute 00..59");
-  expect_rejected("2024-01-01T12:00:60", "2-digit seconds 00..59");
-  expect_rejected("2024-01-01T12:00:5", "2-digit seconds");
-  expect_rejected("2024-01-01T12:00:00.", "digits after the decimal point");
-  expect_rejected("2024-01-01T12:00:00.1234567891", "at most 9");
-  expect_rejected("2024-01-01T12:00.5", "':SS', 'Z'");
-  expect_rejected("2024-01-01T12:00:00Zjunk", "the end of the text");
-  expect_rejected("2024-01-01T12:00:00 ", "'.fff', 'Z', a '±HH:MM' offset or the end");
-  expect_rejected("2024-01-01T12:00:00.5 ", "'Z', a '±HH:MM' offset or the end");
-  expect_rejected("2024-01-01T12:00:00.5x", "'Z', a '±HH:MM' offset or the end");
-  expect_rejected(" 2024-01-01", "a 4-digit year");
-  expect_rejected("2024-01-01T12:00:00+5", "a 2-digit offset hour");
-  expect_rejected("2024-01-01T12:00:00+24:00", "a 2-digit offset hour 00..23");
-  expect_rejected("2024-01-01T12:00:00+05:60", "a 2-digit offset minute 00..59");
-  expect_rejected("2024-01-01T12:00:00+05:30:00", "the end of the text");
-  expect_rejected("2024-01-01Z", "'T' or a space");
+TEST(UtcTime, RejectsMalformedTextNamingTheField) {
+  const std::string shape = "expected YYYY-MM-DD, YYYY-MM-DDTHH:MM[:SS[.fff]]";
+  for (const char* text : {"", "10000-01-01", "24-01-01", "2024-1-01", "2024/01/01", "2024-01-01x", "2024-01-01T",
+                           "2024-01-01T12", "2024-01-01T12:00:5", "2024-01-01T12:00:00.",
+                           "2024-01-01T12:00:00.1234567891", "2024-01-01T12:00.5", "2024-01-01T12:00:00Zjunk",
+                           "2024-01-01T12:00:00 ", "2024-01-01T12:00:00.5x", " 2024-01-01", "2024-01-01T12:00:00+5",
+                           "2024-01-01T12:00:00+05:30:00", "2024-01-01Z", "２０２４-01-01"})
+    expect_rejected(text, shape.substr(std::string("expected ").size()));
+  expect_rejected("0000-01-01", "year 0000 is outside 0001..9999");
+  expect_rejected("2024-13-01", "month 13 is outside 01..12");
+  expect_rejected("2024-00-10", "month 00 is outside 01..12");
+  expect_rejected("2024-04-31", "day 31 does not exist (2024-04 has 30 days)");
+  expect_rejected("2024-06-00", "day 00 does not exist (2024-06 has 30 days)");
+  expect_rejected("2024-01-32", "day 32 does not exist (2024-01 has 31 days)");
+  expect_rejected("2024-01-01T24:00:00", "hour 24 is outside 00..23");
+  expect_rejected("2024-01-01T24:00", "hour 24 is outside 00..23");
+  expect_rejected("2024-01-01T12:60", "minute 60 is outside 00..59");
+  expect_rejected("2024-01-01T12:00:60", "second 60 is outside 00..59");
+  expect_rejected("2024-01-01T12:00:00+24:00", "offset hour 24 is outside 00..23");
+  expect_rejected("2024-01-01T12:00:00+05:60", "offset minute 60 is outside 00..59");
 }
 
 TEST(UtcTime, IsoTimeTellsWhetherAnOffsetWasGiven) {
@@ -126,10 +113,6 @@ TEST(UtcTime, CalendarCoversTheYearsOfDateLibrary) {
   EXPECT_THROW(to_civil(UtcTime{last + 1.0}), InputError);
   EXPECT_THROW(from_civil({32768, 1, 1, 0, 0, 0.0}), InputError);
   EXPECT_THROW(from_civil({2024, 257, 1, 0, 0, 0.0}), InputError);  // no truncation to month 1
-}
-
-TEST(UtcTime, ErrorNamesThePosition) {
-  EXPECT_NE(parse_error("2024-13-01").find("at character 6"), std::string::npos);
 }
 
 TEST(UtcTime, FormatsInUtc) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <regex>
 #include <sstream>
 
 namespace skyleaf {
@@ -45,119 +46,69 @@ void require_finite(UtcTime t, const char* what) {
   }
 }
 
-// A strict left-to-right reader of the ISO 8601 subset the header documents.
-class IsoParser {
- public:
-  explicit IsoParser(const std::string& text) : text_(text) {}
+// The ISO 8601 subset of the header: the shape by a regular expression, the calendar
+// (which days exist) by date. Groups: year, month, day, hour, minute, second, fraction,
+// offset.
+const std::regex kIsoShape(
+    R"(^(\d{4})-(\d{2})-(\d{2})(?:[T ](\d{2}):(\d{2})(?::(\d{2})(?:\.(\d{1,9}))?)?(Z|[+-]\d{2}:?\d{2})?)?$)");
 
-  IsoTime parse() {
-    const int year = number(4, 1, 9999, "a 4-digit year 0001..9999");
-    expect('-', "'-' after the year");
-    const int month = number(2, 1, 12, "a 2-digit month 01..12");
-    expect('-', "'-' after the month");
-    const int dim = days_in_month(year, month);
-    char what[64];
-    std::snprintf(what, sizeof what, "a 2-digit day 01..%d (%04d-%02d has %d days)", dim, year,
-                  month, dim);
-    const int day = number(2, 1, dim, what);
-    std::int64_t seconds = days_from_civil(year, month, day) * kSecondsPerDay;
-    double fraction = 0.0;
-    if (!at_end()) {
-      if (peek() != 'T' && peek() != ' ') {
-        fail("'T' or a space before the time, or the end of the text");
-      }
-      ++pos_;
-      seconds += 3600 * number(2, 0, 23, "a 2-digit hour 00..23");
-      expect(':', "':' after the hour");
-      seconds += 60 * number(2, 0, 59, "a 2-digit minute 00..59");
-      const char* next = "':SS', 'Z', a '±HH:MM' offset or the end of the text";
-      if (peek() == ':') {
-        ++pos_;
-        seconds += number(2, 0, 59, "2-digit seconds 00..59");
-        next = "'.fff', 'Z', a '±HH:MM' offset or the end of the text";
-        if (peek() == '.') {
-          ++pos_;
-          fraction = decimal_fraction();
-          next = "'Z', a '±HH:MM' offset or the end of the text";
-        }
-      }
-      seconds -= utc_offset_seconds(next);
-    }
-    if (!at_end()) fail("the end of the text");
-    return IsoTime{UtcTime{static_cast<double>(seconds) + fraction}, has_offset_};
+[[noreturn]] void invalid(const std::string& text, const std::string& why) {
+  throw InputError("invalid UTC time \"" + text + "\": " + why);
+}
+
+int field(const std::smatch& m, int group) { return m[group].matched ? std::stoi(m[group].str()) : 0; }
+
+void require_range(const std::string& text, const char* what, int value, int lo, int hi, int digits = 2) {
+  if (value < lo || value > hi) {
+    char why[96];
+    std::snprintf(why, sizeof why, "%s %0*d is outside %0*d..%0*d", what, digits, value, digits, lo, digits, hi);
+    invalid(text, why);
   }
-
- private:
-  bool at_end() const { return pos_ >= text_.size(); }
-  char peek() const { return at_end() ? '\0' : text_[pos_]; }
-  static bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-  [[noreturn]] void fail(const std::string& expected) const {
-    std::ostringstream os;
-    os << "invalid UTC time \"" << text_ << "\": expected " << expected << " at character "
-       << pos_ + 1;
-    throw InputError(os.str());
-  }
-
-  void expect(char c, const char* what) {
-    if (peek() != c) fail(what);
-    ++pos_;
-  }
-
-  // Exactly `width` digits with a value in [lo, hi]; on failure points at the field's start.
-  int number(int width, int lo, int hi, const char* what) {
-    const std::size_t start = pos_;
-    int value = 0;
-    for (int i = 0; i < width; ++i) {
-      if (!is_digit(peek())) fail(what);
-      value = value * 10 + (text_[pos_++] - '0');
-    }
-    if (value < lo || value > hi) {
-      pos_ = start;
-      fail(what);
-    }
-    return value;
-  }
-
-  // 1..9 digits after the decimal point. Digits/10^n with both exact gives the nearest double.
-  double decimal_fraction() {
-    std::int64_t digits = 0;
-    std::int64_t scale = 1;
-    while (is_digit(peek())) {
-      if (scale == 1000000000) fail("at most 9 fractional-second digits");
-      digits = digits * 10 + (text_[pos_++] - '0');
-      scale *= 10;
-    }
-    if (scale == 1) fail("digits after the decimal point");
-    return static_cast<double>(digits) / static_cast<double>(scale);
-  }
-
-  // `Z`, `±HH:MM`, `±HHMM` or nothing (UTC); the offset is local time minus UTC. `expected`
-  // lists what may follow the time read so far, for the error message.
-  std::int64_t utc_offset_seconds(const char* expected) {
-    if (at_end()) return 0;
-    has_offset_ = true;
-    if (peek() == 'Z') {
-      ++pos_;
-      return 0;
-    }
-    if (peek() != '+' && peek() != '-') fail(expected);
-    const int sign = text_[pos_++] == '-' ? -1 : 1;
-    const int hours = number(2, 0, 23, "a 2-digit offset hour 00..23");
-    if (peek() == ':') ++pos_;
-    const int minutes = number(2, 0, 59, "a 2-digit offset minute 00..59");
-    return sign * (3600 * hours + 60 * minutes);
-  }
-
-  const std::string& text_;
-  std::size_t pos_ = 0;
-  bool has_offset_ = false;
-};
+}
 
 }  // namespace
 
-IsoTime parse_iso_time(const std::string& text) { return IsoParser(text).parse(); }
-
+IsoTime parse_iso_time(const std::string& text) {
+  std::smatch m;
+  if (!std::regex_match(text, m, kIsoShape))
+    invalid(text, "expected YYYY-MM-DD, YYYY-MM-DDTHH:MM[:SS[.fff]] with an optional Z, ±HH:MM or ±HHMM offset "
+                  "(a space may stand for T; at most 9 fractional digits)");
+  const int year = field(m, 1), month = field(m, 2), day = field(m, 3);
+  require_range(text, "year", year, 1, 9999, 4);
+  require_range(text, "month", month, 1, 12);
+  const date::year_month_day ymd{date::year{year} / month / day};
+  if (!ymd.ok()) {
+    const int dim = days_in_month(year, month);
+    char why[96];
+    std::snprintf(why, sizeof why, "day %02d does not exist (%04d-%02d has %d days)", day, year, month, dim);
+    invalid(text, why);
+  }
+  require_range(text, "hour", field(m, 4), 0, 23);
+  require_range(text, "minute", field(m, 5), 0, 59);
+  require_range(text, "second", field(m, 6), 0, 59);
+  std::int64_t seconds = date::sys_days{ymd}.time_since_epoch().count() * kSecondsPerDay + 3600 * field(m, 4) +
+                         60 * field(m, 5) + field(m, 6);
+  // Digits/10^n with both exact gives the nearest double.
+  double fraction = 0.0;
+  if (m[7].matched) {
+    const std::string digits = m[7].str();
+    fraction = static_cast<double>(std::stoll(digits)) / std::pow(10.0, static_cast<double>(digits.size()));
+  }
+  IsoTime out;
+  if (m[8].matched) {
+    out.has_offset = true;
+    const std::string offset = m[8].str();
+    if (offset != "Z") {
+      const int hours = std::stoi(offset.substr(1, 2));
+      const int minutes = std::stoi(offset.substr(offset.size() - 2));
+      require_range(text, "offset hour", hours, 0, 23);
+      require_range(text, "offset minute", minutes, 0, 59);
+      seconds -= (offset[0] == '-' ? -1 : 1) * (3600 * hours + 60 * minutes);
+    }
+  }
+  out.time = UtcTime{static_cast<double>(seconds) + fraction};
+  return out;
+}
 UtcTime parse_utc_time(const std::string& text) { return parse_iso_time(text).time; }
 
 std::string format_utc_time(UtcTime t) {

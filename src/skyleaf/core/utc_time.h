@@ -1,7 +1,7 @@
 #pragma once
 /// UTC instants: parsing ISO 8601 text and converting to Julian days. The calendar
-/// arithmetic is Howard Hinnant's date library (kept out of this header); the parser is
-/// ours, for its strictness and its messages that say what was expected where.
+/// (which days exist, day counts, formatting) is Howard Hinnant's date library, kept out
+/// of this header; the text's shape is checked by one regular expression.
 #include <string>
 
 namespace skyleaf {
@@ -14,7 +14,8 @@ struct UtcTime {
 
 /// Parses ISO 8601: `YYYY-MM-DD`, `YYYY-MM-DDTHH:MM[:SS[.fff]]` with an optional `Z`
 /// or `±HH:MM` / `±HHMM` offset (no offset means UTC); a space may stand for `T`.
-/// Years 1..9999. Throws InputError naming the text and what was expected.
+/// Years 1..9999. Throws InputError naming the text and the field that is wrong (or
+/// the accepted forms, when the shape is not one of them).
 UtcTime parse_utc_time(const std::string& text);
 
 /// What the ISO 8601 text said: the instant, and whether it carried `Z` or an offset (when
