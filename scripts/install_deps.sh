@@ -7,7 +7,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenmesh-dev libglm-dev libopenexr-dev libtbb-dev
-  libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev
+  libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libcairo2-dev fonts-dejavu-core
+  libssl-dev libhowardhinnant-date-dev tzdata
   "$@"
 )
 
