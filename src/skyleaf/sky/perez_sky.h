@@ -17,6 +17,10 @@ struct PerezSky {
   double brightness = 0.0;  ///< Δ, as used (after the limits above)
   int bin = 1;              ///< 1 (overcast, ε < 1.065) … 8 (clear, ε ≥ 6.2)
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0;
+  /// The fit gave no positive radiance anywhere above the horizon (it can, for dim
+  /// skies at low Δ): the instant's sky is then uniform, as gendaymtx makes it, and
+  /// a..e are 0.
+  bool uniform_fallback = false;
 };
 
 /// Kasten's (1966) relative optical air mass at a sun zenith angle (radians); the

@@ -154,7 +154,7 @@ std::string sky_summary_json(const Sky& sky) {
     if (s.perez)
       j["perez"] = {{"clearness_epsilon", s.perez->clearness}, {"brightness_delta", s.perez->brightness},
                     {"bin", s.perez->bin}, {"a", s.perez->a}, {"b", s.perez->b}, {"c", s.perez->c},
-                    {"d", s.perez->d}, {"e", s.perez->e},
+                    {"d", s.perez->d}, {"e", s.perez->e}, {"uniform_fallback", s.perez->uniform_fallback},
                     {"reference", "Perez, Seals & Michalsky 1993, Solar Energy 50(3):235-245, table 1"}};
   if (!rel) j["energy"] = energy(sky);
   const std::string text = j.dump(2);

@@ -34,6 +34,20 @@ double sun_free_horizontal(const SkyModel& model) {
 
 // Fills irradiances and the radiance scale of an instant whose sun is known;
 // `sun_free` is sun_free_horizontal(c.model).
+// ∫ (L/Lz) cos θ dω of `model` for the sun `sun`.
+double relative_horizontal(const SkyModel& model, const Vec3& sun, double sun_free) {
+  // The model's normalisation f(z0)·φ(0) is constant over the sky: divide once.
+  const double zenith = model.zenith_normalisation(sun);
+  if (!model.depends_on_sun()) return sun_free / zenith;
+  return horizontal_integral(
+             [&](const Vec3& d) {
+               const double cg = std::clamp(glm::dot(d, sun), -1.0, 1.0);
+               return model.indicatrix(std::acos(cg), cg) * model.gradation(d.z);
+             },
+             sun) /
+         zenith;
+}
+
 void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2, bool always_lit, double sun_free) {
   const bool day = s.sun_zenith_rad < kHalfPi;
   if (c.relative) {
@@ -54,19 +68,11 @@ void light_instant(const SkyConditions& c, SkyInstant& s, double dni_extra_w_m2,
     if (s.dhi_w_m2 <= 0.0) return;
   }
   if (c.model.kind == SkyKind::kPerez) s.perez = perez_sky(s.dhi_w_m2, s.dni_w_m2, s.sun_zenith_rad, dni_extra_w_m2);
-  const SkyModel model = instant_model(c.model, s);
-  const Vec3 sun = s.sun;
-  // The model's normalisation f(z0)·φ(0) is constant over the sky: divide once.
-  const double zenith = model.zenith_normalisation(sun);
-  if (model.depends_on_sun()) {
-    s.relative_horizontal = horizontal_integral(
-        [&](const Vec3& d) {
-          const double cg = std::clamp(glm::dot(d, sun), -1.0, 1.0);
-          return model.indicatrix(std::acos(cg), cg) * model.gradation(d.z);
-        },
-        sun) / zenith;
-  } else {
-    s.relative_horizontal = sun_free / zenith;
+  s.relative_horizontal = relative_horizontal(instant_model(c.model, s), s.sun, sun_free);
+  if (s.perez && !(s.relative_horizontal > 0.0)) {
+    s.perez->a = s.perez->b = s.perez->c = s.perez->d = s.perez->e = 0.0;
+    s.perez->uniform_fallback = true;
+    s.relative_horizontal = relative_horizontal(instant_model(c.model, s), s.sun, sun_free);
   }
   SKYLEAF_CHECK_MSG(s.relative_horizontal > 0.0 && std::isfinite(s.relative_horizontal),
                     "relative horizontal integral " << s.relative_horizontal);
