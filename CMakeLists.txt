@@ -29,6 +29,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: SHA-256 of batch manifests
+find_package(netCDF REQUIRED)  # per-leaf time series (NetCDF-4)
 find_package(date REQUIRED)     # calendar arithmetic and IANA time zones (system tzdata)
 
 add_subdirectory(src)

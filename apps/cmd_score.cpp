@@ -4,6 +4,7 @@
 #include "progress.h"
 #include "score_flags.h"
 #include "sky_options.h"
+#include "weather_run.h"
 
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
@@ -29,6 +30,7 @@ struct ScoreArgs {
   std::string format;
   bool quiet = false;
   std::optional<double> tolerance_pct;
+  WeatherFlags weather;
 };
 
 // --tolerance: the error model (error_model.h) picks p, m and n for each plant, so the
@@ -84,6 +86,13 @@ void print_choice(std::ostream& out, const std::string& plant, const Discretizat
 }
 
 void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
+  if (!a.weather.file.empty()) {
+    require_plant_files(a.plants);
+    if (!a.sky_dir.empty()) throw InputError("--sky does not go with --weather: the weather file gives the sky");
+    run_weather_score(a.plants, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
+    return;
+  }
+  if (a.weather.skip_missing) throw InputError("--skip-missing goes with --weather");
   const ScoreOptions options = resolve_score_flags(a.scoring);
   if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);
@@ -149,6 +158,13 @@ void add_score_command(CLI::App& app, Command& command) {
   sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)")->required();
   sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
   add_sky_flags(*sub, args->sky);
+  const std::string weather = "Weather";
+  sub->add_option("--weather", args->weather.file,
+                  "an EPW weather file: score every step (or --from/--to), per-leaf time series (docs/weather.md)")
+      ->group(weather);
+  sub->add_flag("--skip-missing", args->weather.skip_missing,
+                "leave out weather rows with a missing irradiance (9999) instead of refusing the file")
+      ->group(weather);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
   add_score_flags(*sub, args->scoring);
   const std::string picture = "Picture";

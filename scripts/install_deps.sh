@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libcairo2-dev fonts-dejavu-core
   libssl-dev libhowardhinnant-date-dev tzdata
+  libnetcdf-dev netcdf-bin
   "$@"
 )
 

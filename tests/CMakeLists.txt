@@ -6,7 +6,7 @@ file(GLOB SKYLEAF_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.c
 add_executable(skyleaf_tests ${SKYLEAF_TESTS})
 target_include_directories(skyleaf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(skyleaf_tests PRIVATE skyleaf::skyleaf skyleaf_cli skyleaf_warnings GTest::gtest_main
-  nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+  nlohmann_json::nlohmann_json OpenEXR::OpenEXR netCDF::netcdf)
 target_compile_definitions(skyleaf_tests PRIVATE
   SKYLEAF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SKYLEAF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

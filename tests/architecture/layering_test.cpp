@@ -130,6 +130,7 @@ TEST(Architecture, EachThirdPartyLibraryBehindOneFile) {
       // date's two parts: the header-only calendar and the compiled tz database reader.
       {R"(#include\s*<date/date\.h>)", {"core/utc_time.cpp"}},
       {R"(#include\s*<date/tz\.h>)", {"core/time_zone.cpp"}},
+      {R"(#include\s*<netcdf\.h>)", {"core/netcdf_file.cpp"}},
   };
   for (const auto& [pattern, owners] : rules) {
     const std::regex re(pattern);

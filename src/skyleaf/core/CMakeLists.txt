@@ -1,3 +1,3 @@
 # OpenSSL (SHA-256) and date (calendar, time zones) are PRIVATE: no core header
 # includes them, so the layers above never see their headers.
-skyleaf_layer(core PUBLIC glm::glm TBB::tbb PRIVATE OpenSSL::Crypto date::date date::date-tz)
+skyleaf_layer(core PUBLIC glm::glm TBB::tbb PRIVATE OpenSSL::Crypto date::date date::date-tz netCDF::netcdf)

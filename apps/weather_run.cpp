@@ -1,0 +1,69 @@
+#include "weather_run.h"
+
+#include <skyleaf/core/atomic_file.h>
+#include <skyleaf/core/error.h>
+#include <skyleaf/core/time_zone.h>
+#include <skyleaf/score/weather_output.h>
+#include <skyleaf/weather/epw_reader.h>
+
+#include <filesystem>
+#include <optional>
+
+namespace skyleaf::cli {
+namespace {
+
+std::optional<UtcTime> window_flag(const std::string& text, const std::string& tz) {
+  if (text.empty()) return std::nullopt;
+  return tz.empty() ? parse_utc_time(text) : parse_zone_local_time(text, tz);
+}
+
+}  // namespace
+
+void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& wf, const SkyFlags& sky,
+                       const ScoreFlags& scoring, const std::string& output, bool quiet, const CLI::App& app,
+                       std::ostream& out) {
+  for (const char* flag : {"--sky", "--lat", "--lon", "--elevation", "--pressure", "--temperature", "--at", "--steps",
+                           "--time-rule", "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
+                           "--aod500", "--water", "--ozone", "--excitance", "--ground", "--refine", "--tolerance",
+                           "--render", "--sun-merge"})
+    if (app.count(flag) > 0)
+      throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
+                       "and the irradiances (see docs/weather.md)");
+  EpwOptions epw;
+  epw.skip_missing = wf.skip_missing;
+  const WeatherSeries weather = read_epw(wf.file, epw);
+  const std::vector<std::size_t> steps = weather_window(weather, window_flag(sky.from, sky.tz), window_flag(sky.to, sky.tz));
+  WeatherScoreOptions options;
+  options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
+  options.sky.faces = sky.discretize.lights;
+  options.sky.albedo = sky.discretize.albedo;
+  const ScoreOptions score_options = resolve_score_flags(scoring);
+  options.flux = score_options.flux;
+  sky_basis(options.sky.faces);  // validates p before any work
+  check_output_directory(output);
+  make_directories(output);
+  for (const std::string& plant : plants) {
+    PreparedPlant prepared = load_plant(plant, score_options.load);
+    const std::vector<uint8_t> receiver = select_receivers(prepared.mesh, score_options.receivers);
+    build_scene(prepared);
+    const std::string stem = std::filesystem::path(plant).stem().string();
+    const auto path = [&](const std::string& suffix) { return (std::filesystem::path(output) / (stem + suffix)).string(); };
+    const std::vector<LeafFlux> leaves = receiving_leaves(prepared.mesh, receiver);
+    std::vector<int64_t> ids;
+    for (const LeafFlux& l : leaves) ids.push_back(leaf_output_id(prepared.mesh, l.leaf));
+    WeatherSeriesWriter series(path(".timeseries.nc"), weather, steps, leaves, ids, options);
+    const WeatherScore score = score_weather(prepared, receiver, weather, steps, options,
+                                             [&](const WeatherChunk& c) { series.write(c); });
+    series.commit(score);
+    write_text_atomically(path(".weather.csv"), weather_leaves_csv(score, weather));
+    write_text_atomically(path(".weather.json"), weather_summary_json(score, weather, options, plant));
+    if (quiet) continue;
+    out << "skyleaf score: " << plant << " over " << steps.size() << " steps of " << weather.source << " ("
+        << options.sky.model.name() << ", p = " << options.sky.faces << "): " << score.rays << " rays; worst step's "
+        << "horizontal error " << score.worst_horizontal_error << "\n"
+        << "  wrote " << series.path() << "\n  wrote " << path(".weather.csv") << "\n  wrote " << path(".weather.json")
+        << "\n";
+  }
+}
+
+}  // namespace skyleaf::cli

@@ -1,0 +1,179 @@
+#include "skyleaf/score/weather_output.h"
+
+#include "skyleaf/core/csv_format.h"
+#include "skyleaf/core/error.h"
+#include "skyleaf/core/version.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace skyleaf {
+
+namespace {
+
+double duration_s(const WeatherSeries& w, std::size_t step) {
+  return w.steps[step].end.unix_seconds - w.steps[step].start.unix_seconds;
+}
+
+std::string model_name(const WeatherScoreOptions& o) { return o.sky.model.name(); }
+
+}  // namespace
+
+WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherSeries& w,
+                                         const std::vector<std::size_t>& steps, const std::vector<LeafFlux>& leaves,
+                                         const std::vector<int64_t>& leaf_ids, const WeatherScoreOptions& options)
+    : path_(path), file_(std::make_unique<NetcdfFile>(path)) {
+  NetcdfFile& f = *file_;
+  if (leaves.empty()) throw InputError(path + ": no receiving leaf to write a time series of");
+  const int time = f.dimension("time", steps.size());
+  const int leaf = f.dimension("leaf", leaves.size());
+  const int bounds = f.dimension("nv", 2);
+  f.attribute("Conventions", "CF-1.8");
+  f.attribute("title", "skyleaf: light per leaf and weather step");
+  f.attribute("source", std::string("skyleaf ") + skyleaf_version());
+  f.attribute("weather_file", w.source);
+  f.attribute("station", w.station);
+  f.attribute("sky_model", model_name(options));
+  f.attribute("sky_lights", std::to_string(options.sky.faces));
+  const std::string since = "seconds since 1970-01-01 00:00:00";
+  const int t = f.variable("time", {time}, {{"units", since}, {"calendar", "standard"}, {"standard_name", "time"},
+                                            {"long_name", "middle of the weather step (UTC)"}, {"bounds", "time_bnds"}});
+  const int tb = f.variable("time_bnds", {time, bounds}, {{"units", since}, {"calendar", "standard"}});
+  const int id = f.variable("leaf_id", {leaf}, {{"long_name", "leaf id, as in the leaves tables"}}, true);
+  const int area = f.variable("leaf_area_m2", {leaf}, {{"units", "m2"}, {"long_name", "one-sided leaf area"}});
+  const int ghi = f.variable("ghi", {time}, {{"units", "W m-2"}, {"long_name", "global horizontal irradiance, mean over the step"}});
+  const int dni = f.variable("dni", {time}, {{"units", "W m-2"}, {"long_name", "direct normal irradiance, mean over the step"}});
+  const int dhi = f.variable("dhi", {time}, {{"units", "W m-2"}, {"long_name", "diffuse horizontal irradiance, mean over the step"}});
+  zenith_ = f.variable("sun_zenith_deg", {time}, {{"units", "degree"}, {"long_name", "apparent sun zenith angle where the sun was placed"}});
+  azimuth_ = f.variable("sun_azimuth_deg", {time}, {{"units", "degree"}, {"long_name", "sun azimuth, clockwise from north"}});
+  state_ = f.variable("sun_placement", {time}, {{"long_name", "0 up at mid-step, 1 moved into the sunlit part, 2 below all step, 3 dark"}}, true);
+  const auto per_leaf = [&](const char* name, const char* units, const char* what) {
+    return f.variable(name, {time, leaf}, {{"units", units}, {"long_name", what}});
+  };
+  sun_ = per_leaf("flux_sun_w", "W", "direct beam intercepted by the leaf, mean over the step");
+  sky_ = per_leaf("flux_sky_w", "W", "diffuse sky light intercepted by the leaf, mean over the step");
+  ground_ = per_leaf("flux_ground_w", "W", "light from the ground intercepted by the leaf, mean over the step");
+  irradiance_ = per_leaf("irradiance_w_m2", "W m-2", "intercepted flux per one-sided leaf area");
+  f.end_definitions();
+  std::vector<double> tv, tbv, g, n, d;
+  for (std::size_t s : steps) {
+    const WeatherStep& step = w.steps[s];
+    tv.push_back(step.sun_at().unix_seconds);
+    tbv.push_back(step.start.unix_seconds);
+    tbv.push_back(step.end.unix_seconds);
+    g.push_back(step.ghi_w_m2);
+    n.push_back(step.dni_w_m2);
+    d.push_back(step.dhi_w_m2);
+  }
+  f.write_rows(t, 0, steps.size(), tv.data());
+  f.write_rows(tb, 0, steps.size(), tbv.data());
+  f.write_rows(ghi, 0, steps.size(), g.data());
+  f.write_rows(dni, 0, steps.size(), n.data());
+  f.write_rows(dhi, 0, steps.size(), d.data());
+  SKYLEAF_CHECK(leaf_ids.size() == leaves.size());
+  const std::vector<long long> ids(leaf_ids.begin(), leaf_ids.end());
+  for (const LeafFlux& l : leaves) leaf_area_m2_.push_back(l.leaf_area_m2);
+  f.write_rows(id, 0, leaves.size(), ids.data());
+  f.write_rows(area, 0, leaves.size(), leaf_area_m2_.data());
+}
+
+void WeatherSeriesWriter::write(const WeatherChunk& c) {
+  const std::size_t leaves = leaf_area_m2_.size();
+  std::vector<double> irradiance(c.count * leaves, 0.0);
+  for (std::size_t s = 0; s < c.count; ++s)
+    for (std::size_t l = 0; l < leaves; ++l) {
+      const std::size_t i = s * leaves + l;
+      const double total = c.sun_w[i] + c.sky_w[i] + c.ground_w[i];
+      irradiance[i] = leaf_area_m2_[l] > 0.0 ? total / leaf_area_m2_[l] : 0.0;
+    }
+  file_->write_rows(sun_, c.first, c.count, c.sun_w.data());
+  file_->write_rows(sky_, c.first, c.count, c.sky_w.data());
+  file_->write_rows(ground_, c.first, c.count, c.ground_w.data());
+  file_->write_rows(irradiance_, c.first, c.count, irradiance.data());
+}
+
+void WeatherSeriesWriter::commit(const WeatherScore& score) {
+  std::vector<double> z, a;
+  std::vector<long long> state;
+  for (const StepSky& s : score.skies) {
+    z.push_back(rad_to_deg(s.sun_zenith_rad));
+    a.push_back(rad_to_deg(s.sun_azimuth_rad));
+    state.push_back(static_cast<long long>(s.sun_state));
+  }
+  file_->write_rows(zenith_, 0, z.size(), z.data());
+  file_->write_rows(azimuth_, 0, a.size(), a.data());
+  file_->write_rows(state_, 0, state.size(), state.data());
+  file_->commit();
+}
+
+std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& w) {
+  double seconds = 0.0;
+  for (std::size_t s : score.steps) seconds += duration_s(w, s);
+  std::ostringstream os;
+  os << "leaf_id,name,triangles,area_m2,energy_mj,energy_sun_mj,energy_sky_mj,energy_ground_mj,mean_irradiance_w_m2\n";
+  for (std::size_t l = 0; l < score.leaves.size(); ++l) {
+    const LeafFlux& leaf = score.leaves[l];
+    const double total = score.energy_sun_j[l] + score.energy_sky_j[l] + score.energy_ground_j[l];
+    os << score.leaf_ids[l] << ',' << csv_text(leaf.name) << ',' << leaf.triangles << ',' << csv_number(leaf.leaf_area_m2) << ','
+       << csv_number(total * 1e-6) << ',' << csv_number(score.energy_sun_j[l] * 1e-6) << ','
+       << csv_number(score.energy_sky_j[l] * 1e-6) << ',' << csv_number(score.energy_ground_j[l] * 1e-6) << ','
+       << csv_number(leaf.leaf_area_m2 > 0.0 && seconds > 0.0 ? total / leaf.leaf_area_m2 / seconds : 0.0) << '\n';
+  }
+  return os.str();
+}
+
+std::string weather_summary_json(const WeatherScore& score, const WeatherSeries& w, const WeatherScoreOptions& o,
+                                 const std::string& plant_path) {
+  nlohmann::json j;
+  j["program"] = "skyleaf";
+  j["version"] = skyleaf_version();
+  j["plant"] = plant_path;
+  j["weather"] = {{"file", w.source},
+                  {"station", w.station},
+                  {"latitude_deg", w.site.latitude_deg},
+                  {"longitude_deg", w.site.longitude_deg},
+                  {"elevation_m", w.site.elevation_m},
+                  {"utc_offset_hours", w.utc_offset_hours},
+                  {"skipped_missing", w.repairs.skipped_missing}};
+  const WeatherStep& first = w.steps[score.steps.front()];
+  const WeatherStep& last = w.steps[score.steps.back()];
+  j["window"] = {{"steps", score.steps.size()},
+                 {"first_step_start", format_utc_time(first.start)},
+                 {"last_step_end", format_utc_time(last.end)}};
+  std::map<std::string, std::size_t> states;
+  double dropped = 0.0, ghi = 0.0, dhi = 0.0, direct = 0.0;
+  for (std::size_t i = 0; i < score.skies.size(); ++i) {
+    const StepSky& s = score.skies[i];
+    ++states[step_sun_name(s.sun_state)];
+    const WeatherStep& step = w.steps[score.steps[i]];
+    const double dt = duration_s(w, score.steps[i]);
+    dropped += s.beam_dropped_w_m2 * dt;
+    ghi += step.ghi_w_m2 * dt;
+    dhi += step.dhi_w_m2 * dt;
+    direct += s.sun_excitance_w_m2 * std::max(0.0, s.sun.z) * dt;
+  }
+  j["steps_by_sun_placement"] = states;
+  j["sky"] = {{"model", model_name(o)},
+              {"lights", o.sky.faces},
+              {"albedo", o.sky.albedo},
+              {"worst_horizontal_error", score.worst_horizontal_error},
+              {"worst_step_start", format_utc_time(w.steps[score.steps[score.worst_step]].start)},
+              {"note", "each step's sky-face moments are scaled so that their horizontal irradiance is the step's DHI; "
+                       "the error is that scale's distance from 1"}};
+  j["energy_horizontal_mj_m2"] = {{"ghi_measured", ghi * 1e-6},
+                                  {"dhi", dhi * 1e-6},
+                                  {"direct_modelled", direct * 1e-6},
+                                  {"beam_dropped", dropped * 1e-6}};
+  j["samples"] = o.flux.samples;
+  j["rays"] = score.rays;
+  j["seconds"] = {{"skies", score.sky_seconds}, {"sky_coefficients", score.coefficient_seconds}, {"suns", score.sun_seconds}};
+  j["units"] = {{"flux", "W (mean over a step)"}, {"energy", "MJ"}, {"time", "UTC"}};
+  const std::string text = j.dump(2);
+  SKYLEAF_CHECK_MSG(text.find("null") == std::string::npos, "a non-finite number reached the weather summary");
+  return text + "\n";
+}
+
+}  // namespace skyleaf

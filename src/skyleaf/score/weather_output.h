@@ -1,0 +1,47 @@
+#pragma once
+/// The files of a plant scored over weather (docs/weather.md), each written atomically:
+///   OUT/<stem>.timeseries.nc   NetCDF-4, dimensions time × leaf: flux_sun_w, flux_sky_w,
+///                              flux_ground_w and irradiance_w_m2 per leaf and step, with a
+///                              CF time coordinate (the middle of each step) and its bounds,
+///                              GHI, DNI, DHI and the sun's place per step; xarray reads it.
+///   OUT/<stem>.weather.csv     per leaf, the energies over the run (MJ) and the mean irradiance
+///   OUT/<stem>.weather.json    inputs, steps by how the sun was placed, the worst step's
+///                              horizontal error, rays, seconds
+#include "skyleaf/core/netcdf_file.h"
+#include "skyleaf/score/weather_score.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace skyleaf {
+
+/// Streams the chunks of a run into OUT/<stem>.timeseries.nc (a resource: the open file).
+class WeatherSeriesWriter {
+ public:
+  /// `leaves` and `leaf_ids` as score_weather will report them (receiving_leaves).
+  WeatherSeriesWriter(const std::string& path, const WeatherSeries& weather, const std::vector<std::size_t>& steps,
+                      const std::vector<LeafFlux>& leaves, const std::vector<int64_t>& leaf_ids,
+                      const WeatherScoreOptions& options);
+  void write(const WeatherChunk& chunk);
+  /// Writes the per-step sun places (known once the run is done) and renames the file
+  /// into place.
+  void commit(const WeatherScore& score);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::unique_ptr<NetcdfFile> file_;
+  std::vector<double> leaf_area_m2_;
+  int sun_, sky_, ground_, irradiance_, zenith_, azimuth_, state_;
+};
+
+/// OUT/<stem>.weather.csv: leaf_id,name,triangles,area_m2,energy_mj,energy_sun_mj,
+/// energy_sky_mj,energy_ground_mj,mean_irradiance_w_m2.
+std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& weather);
+
+/// OUT/<stem>.weather.json.
+std::string weather_summary_json(const WeatherScore& score, const WeatherSeries& weather,
+                                 const WeatherScoreOptions& options, const std::string& plant_path);
+
+}  // namespace skyleaf

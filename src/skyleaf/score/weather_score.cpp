@@ -1,0 +1,133 @@
+#include "skyleaf/score/weather_score.h"
+
+#include "skyleaf/core/error.h"
+#include "skyleaf/trace/daylight_coefficients.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace skyleaf {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<LeafFlux> receiving_leaves(const Mesh& mesh, const std::vector<uint8_t>& receiver) {
+  FluxResult zero;
+  zero.triangles.assign(mesh.triangle_count(), TriangleFlux{});
+  return leaf_fluxes(mesh, zero, receiver);
+}
+
+std::vector<std::size_t> weather_window(const WeatherSeries& w, const std::optional<UtcTime>& from,
+                                        const std::optional<UtcTime>& to) {
+  if (from && to && !(to->unix_seconds > from->unix_seconds))
+    throw InputError("--to (" + format_utc_time(*to) + ") must be after --from (" + format_utc_time(*from) + ")");
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < w.steps.size(); ++i) {
+    const WeatherStep& s = w.steps[i];
+    if (from && s.end.unix_seconds <= from->unix_seconds) continue;
+    if (to && s.start.unix_seconds >= to->unix_seconds) continue;
+    out.push_back(i);
+  }
+  if (out.empty())
+    throw InputError(w.source + ": no weather step lies in " + (from ? format_utc_time(*from) : "the start") + " … " +
+                     (to ? format_utc_time(*to) : "the end"));
+  // A typical-year file keeps file order, not time order, across its months: runs are
+  // in file order, which is time order within each month.
+  return out;
+}
+
+WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t>& receiver,
+                           const WeatherSeries& weather, const std::vector<std::size_t>& steps,
+                           const WeatherScoreOptions& options, const WeatherChunkSink& sink) {
+  SKYLEAF_CHECK_MSG(plant.scene, "score_weather needs the plant's scene built");
+  const Mesh& mesh = plant.mesh;
+  WeatherScore out;
+  out.steps = steps;
+  out.leaves = receiving_leaves(mesh, receiver);
+  for (const LeafFlux& l : out.leaves) out.leaf_ids.push_back(leaf_output_id(mesh, l.leaf));
+  const std::size_t leaves = out.leaves.size();
+  out.energy_sun_j.assign(leaves, 0.0);
+  out.energy_sky_j.assign(leaves, 0.0);
+  out.energy_ground_j.assign(leaves, 0.0);
+
+  // The skies of every step (the expensive part under Perez), in parallel.
+  auto t0 = std::chrono::steady_clock::now();
+  const SkyBasis basis = sky_basis(options.sky.faces);
+  out.skies.resize(steps.size());
+  tbb::parallel_for(std::size_t{0}, steps.size(),
+                    [&](std::size_t i) { out.skies[i] = weather_step_sky(weather, steps[i], basis, options.sky); });
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (std::abs(out.skies[i].horizontal_error) > out.worst_horizontal_error) {
+      out.worst_horizontal_error = std::abs(out.skies[i].horizontal_error);
+      out.worst_step = i;
+    }
+  out.sky_seconds = seconds_since(t0);
+
+  // The geometry against the p faces and the ground, once.
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Vec3> directions = basis.directions;
+  directions.push_back(Vec3{0.0, 0.0, -1.0});
+  const DaylightCoefficients sky_c = daylight_coefficients(mesh, receiver, directions, *plant.scene, options.flux);
+  out.rays += sky_c.rays;
+  out.coefficient_seconds = seconds_since(t0);
+  const std::size_t p = basis.faces;
+
+  for (std::size_t first = 0; first < steps.size(); first += options.chunk_steps) {
+    const std::size_t count = std::min(options.chunk_steps, steps.size() - first);
+    WeatherChunk chunk;
+    chunk.first = first;
+    chunk.count = count;
+    chunk.sun_w.assign(count * leaves, 0.0);
+    chunk.sky_w.assign(count * leaves, 0.0);
+    chunk.ground_w.assign(count * leaves, 0.0);
+    // The suns of the chunk, traced together.
+    t0 = std::chrono::steady_clock::now();
+    std::vector<Vec3> suns;
+    std::vector<std::size_t> sun_of_step(count, SIZE_MAX);
+    for (std::size_t s = 0; s < count; ++s)
+      if (out.skies[first + s].sun_excitance_w_m2 > 0.0) {
+        sun_of_step[s] = suns.size();
+        suns.push_back(out.skies[first + s].sun);
+      }
+    DaylightCoefficients sun_c;
+    if (!suns.empty()) sun_c = daylight_coefficients(mesh, receiver, suns, *plant.scene, options.flux);
+    out.rays += sun_c.rays;
+    out.sun_seconds += seconds_since(t0);
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t s) {
+      StepSky& sky = out.skies[first + s];
+      for (std::size_t l = 0; l < leaves; ++l) {
+        const std::size_t leaf = out.leaves[l].leaf;
+        double diffuse = 0.0;
+        for (std::size_t k = 0; k < sky.face_moment_w_m2.size(); ++k)
+          diffuse += glm::dot(sky.face_moment_w_m2[k], sky_c.at(leaf, k));
+        chunk.sky_w[s * leaves + l] = std::max(0.0, diffuse);
+        chunk.ground_w[s * leaves + l] = sky.ground_excitance_w_m2 * glm::dot(Vec3{0.0, 0.0, -1.0}, sky_c.at(leaf, p));
+        if (sun_of_step[s] != SIZE_MAX)
+          chunk.sun_w[s * leaves + l] =
+              sky.sun_excitance_w_m2 * glm::dot(sky.sun, sun_c.at(leaf, sun_of_step[s]));
+      }
+      sky.face_moment_w_m2.clear();
+      sky.face_moment_w_m2.shrink_to_fit();
+    });
+    for (std::size_t s = 0; s < count; ++s) {
+      const WeatherStep& step = weather.steps[steps[first + s]];
+      const double dt = step.end.unix_seconds - step.start.unix_seconds;
+      for (std::size_t l = 0; l < leaves; ++l) {
+        out.energy_sun_j[l] += chunk.sun_w[s * leaves + l] * dt;
+        out.energy_sky_j[l] += chunk.sky_w[s * leaves + l] * dt;
+        out.energy_ground_j[l] += chunk.ground_w[s * leaves + l] * dt;
+      }
+    }
+    if (sink) sink(chunk);
+  }
+  return out;
+}
+
+}  // namespace skyleaf

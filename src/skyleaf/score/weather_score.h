@@ -1,0 +1,58 @@
+#pragma once
+/// A plant over a run of weather steps (docs/weather.md): every step's sky on one fixed
+/// basis (weather_sky.h), the geometry traced once against the basis and the ground
+/// (daylight_coefficients.h) and once against each step's sun, and each leaf's flux at
+/// every step as a product of the two, streamed out in chunks of steps so that memory
+/// stays O(leaves × (p + chunk)) however long the run.
+#include "skyleaf/score/score.h"
+#include "skyleaf/weather/weather_sky.h"
+
+#include <functional>
+#include <vector>
+
+namespace skyleaf {
+
+struct WeatherScoreOptions {
+  WeatherSkyOptions sky;
+  FluxOptions flux;
+  std::size_t chunk_steps = 256;  ///< steps whose suns are traced together
+};
+
+/// Per-leaf flux of a chunk of steps, W: index [s × leaves + l] for step s of the chunk
+/// and receiving leaf l (in the order of WeatherScore::leaves).
+struct WeatherChunk {
+  std::size_t first = 0, count = 0;  ///< positions in the run's step list
+  std::vector<double> sun_w, sky_w, ground_w;
+};
+using WeatherChunkSink = std::function<void(const WeatherChunk&)>;
+
+struct WeatherScore {
+  std::vector<LeafFlux> leaves;   ///< receiving leaves: names, ids, areas (their flux fields unused)
+  std::vector<int64_t> leaf_ids;  ///< the id each is reported under (leaf_output_id)
+  std::vector<std::size_t> steps;  ///< indices into the weather's steps, in time order
+  std::vector<double> energy_sun_j, energy_sky_j, energy_ground_j;  ///< per leaf over the run
+  std::vector<StepSky> skies;       ///< per step, with its face moments dropped after use
+  double worst_horizontal_error = 0.0;  ///< |Σ M·z − DHI| / DHI before scaling, worst step
+  std::size_t worst_step = 0;           ///< a position in `steps`
+  uint64_t rays = 0;
+  double sky_seconds = 0.0, coefficient_seconds = 0.0, sun_seconds = 0.0;
+};
+
+/// Scores `plant` (its scene built) with `receiver` over `steps` of `weather`, handing
+/// each chunk of per-step leaf fluxes to `sink` in step order. Sky-face fluxes are
+/// held at ≥ 0 per leaf (the moment of a face can lean a hair behind a side that faces
+/// its fixed direction).
+WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t>& receiver,
+                           const WeatherSeries& weather, const std::vector<std::size_t>& steps,
+                           const WeatherScoreOptions& options, const WeatherChunkSink& sink);
+
+/// The receiving leaves (leaves with a receiver triangle) in leaf order, as the leaf
+/// table lists them: names, ids and areas; their flux fields are 0.
+std::vector<LeafFlux> receiving_leaves(const Mesh& mesh, const std::vector<uint8_t>& receiver);
+
+/// The positions of the steps of `weather` whose interval overlaps [from, to) (both
+/// optional: the whole file). InputError naming the window when none does.
+std::vector<std::size_t> weather_window(const WeatherSeries& weather, const std::optional<UtcTime>& from,
+                                        const std::optional<UtcTime>& to);
+
+}  // namespace skyleaf

@@ -1,0 +1,103 @@
+// `skyleaf score PLANT --weather FILE`: the files it writes, read back with libnetcdf
+// itself and the CSV reader, and the flags it refuses.
+#include "cli_run.h"
+#include "skyleaf/core/csv_reader.h"
+#include "skyleaf/core/utc_time.h"
+#include "test_util.h"
+#include "tiny_plant.h"
+
+#include <gtest/gtest.h>
+#include <netcdf.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace skyleaf;
+
+namespace {
+
+const std::string kChicago = std::string(SKYLEAF_SHARED_DIR) + "/weather/USA_IL_Chicago-OHare.Intl.AP.725300_TMY3.epw";
+
+std::vector<double> read_variable(int nc, const char* name, std::size_t n) {
+  int var = -1;
+  EXPECT_EQ(nc_inq_varid(nc, name, &var), NC_NOERR) << name;
+  std::vector<double> v(n);
+  EXPECT_EQ(nc_get_var_double(nc, var, v.data()), NC_NOERR) << name;
+  return v;
+}
+
+}  // namespace
+
+TEST(CliWeather, WritesTimeSeriesTotalsAndSummary) {
+  test::TempDir dir;
+  const std::string plant = test::write_tiny_plant(dir);
+  const std::string out = dir / "out";
+  const auto r = test::run_cli({"score", plant, "--weather", kChicago, "--from", "1979-06-16T00:00", "--to",
+                                "1979-06-18T00:00", "--tz", "America/Chicago", "--lights", "64", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // 48 hours of local (daylight) time: 05:00Z on the 16th to 05:00Z on the 18th.
+  int nc = -1;
+  ASSERT_EQ(nc_open((dir / "out/tiny.timeseries.nc").c_str(), NC_NOWRITE, &nc), NC_NOERR);
+  int time_dim = -1, leaf_dim = -1;
+  std::size_t steps = 0, leaves = 0;
+  ASSERT_EQ(nc_inq_dimid(nc, "time", &time_dim), NC_NOERR);
+  ASSERT_EQ(nc_inq_dimid(nc, "leaf", &leaf_dim), NC_NOERR);
+  nc_inq_dimlen(nc, time_dim, &steps);
+  nc_inq_dimlen(nc, leaf_dim, &leaves);
+  EXPECT_EQ(steps, 48u);
+  EXPECT_EQ(leaves, 12u);
+  const std::vector<double> time = read_variable(nc, "time", steps);
+  EXPECT_DOUBLE_EQ(time[0], parse_utc_time("1979-06-16T05:30Z").unix_seconds);  // the middle of the first hour
+  char units[64] = {0};
+  int time_var = -1;
+  nc_inq_varid(nc, "time", &time_var);
+  ASSERT_EQ(nc_get_att_text(nc, time_var, "units", units), NC_NOERR);
+  EXPECT_STREQ(units, "seconds since 1970-01-01 00:00:00");
+  const std::vector<double> sun = read_variable(nc, "flux_sun_w", steps * leaves);
+  const std::vector<double> sky = read_variable(nc, "flux_sky_w", steps * leaves);
+  const std::vector<double> ground = read_variable(nc, "flux_ground_w", steps * leaves);
+  const std::vector<double> irradiance = read_variable(nc, "irradiance_w_m2", steps * leaves);
+  const std::vector<double> area = read_variable(nc, "leaf_area_m2", leaves);
+  nc_close(nc);
+  // The totals table is the time series summed (× 3600 s), the irradiance its flux per area.
+  const auto table = read_csv_file(dir / "out/tiny.weather.csv", false);
+  ASSERT_EQ(table.size(), leaves + 1);
+  double night = 0.0;
+  for (std::size_t l = 0; l < leaves; ++l) {
+    double energy = 0.0;
+    for (std::size_t s = 0; s < steps; ++s) {
+      const std::size_t i = s * leaves + l;
+      for (double v : {sun[i], sky[i], ground[i], irradiance[i]}) EXPECT_TRUE(std::isfinite(v) && v >= 0.0);
+      energy += (sun[i] + sky[i] + ground[i]) * 3600.0;
+      EXPECT_NEAR(irradiance[i] * area[l], sun[i] + sky[i] + ground[i], 1e-9 * (1.0 + irradiance[i]));
+      if (s == 22) night += sun[i] + sky[i] + ground[i];  // 03:00 local time
+    }
+    EXPECT_NEAR(std::stod(table[l + 1].cells[4].text), energy * 1e-6, 1e-6 * energy * 1e-6);
+  }
+  EXPECT_EQ(night, 0.0);
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(dir / "out/tiny.weather.json"));
+  EXPECT_EQ(j["sky"]["model"], "perez");
+  EXPECT_EQ(j["window"]["steps"], 48);
+  EXPECT_LT(j["sky"]["worst_horizontal_error"].get<double>(), 1e-4);
+}
+
+TEST(CliWeather, RefusesWhatTheWeatherFileGives) {
+  test::TempDir dir;
+  const std::string plant = test::write_tiny_plant(dir);
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--at", "2026-06-21T12:00Z"}, {"--lat", "10"}, {"--dhi", "100"}, {"--sky", "x"}}) {
+    std::vector<std::string> args = {"score", plant, "--weather", kChicago, "-o", dir / "o"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = test::run_cli(args);
+    EXPECT_EQ(r.code, 2) << extra[0];
+    EXPECT_NE(r.err.find("--weather"), std::string::npos) << r.err;
+  }
+  const auto missing = test::run_cli({"score", plant, "--weather", dir / "none.epw", "-o", dir / "o"});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("none.epw"), std::string::npos) << missing.err;
+  EXPECT_EQ(test::run_cli({"score", plant, "--skip-missing", "-o", dir / "o"}).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
