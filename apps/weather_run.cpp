@@ -3,6 +3,7 @@
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
 #include <skyleaf/core/time_zone.h>
+#include <skyleaf/score/weather_daily.h>
 #include <skyleaf/score/weather_output.h>
 #include <skyleaf/weather/epw_reader.h>
 
@@ -52,17 +53,21 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
     std::vector<int64_t> ids;
     for (const LeafFlux& l : leaves) ids.push_back(leaf_output_id(prepared.mesh, l.leaf));
     WeatherSeriesWriter series(path(".timeseries.nc"), weather, steps, leaves, ids, options);
-    const WeatherScore score = score_weather(prepared, receiver, weather, steps, options,
-                                             [&](const WeatherChunk& c) { series.write(c); });
+    WeatherDays days(weather, steps, leaves.size());
+    const WeatherScore score = score_weather(prepared, receiver, weather, steps, options, [&](const WeatherChunk& c) {
+      series.write(c);
+      days.add(c);
+    });
     series.commit(score);
+    write_text_atomically(path(".daily.csv"), days.csv(score));
     write_text_atomically(path(".weather.csv"), weather_leaves_csv(score, weather));
     write_text_atomically(path(".weather.json"), weather_summary_json(score, weather, options, plant));
     if (quiet) continue;
     out << "skyleaf score: " << plant << " over " << steps.size() << " steps of " << weather.source << " ("
         << options.sky.model.name() << ", p = " << options.sky.faces << "): " << score.rays << " rays; worst step's "
         << "horizontal error " << score.worst_horizontal_error << "\n"
-        << "  wrote " << series.path() << "\n  wrote " << path(".weather.csv") << "\n  wrote " << path(".weather.json")
-        << "\n";
+        << "  wrote " << series.path() << "\n  wrote " << path(".weather.csv") << "\n  wrote " << path(".daily.csv")
+        << "\n  wrote " << path(".weather.json") << "\n";
   }
 }
 

@@ -3,6 +3,8 @@
 #include "cli_run.h"
 #include "skyleaf/core/csv_reader.h"
 #include "skyleaf/core/utc_time.h"
+#include "skyleaf/score/weather_score.h"
+#include "skyleaf/weather/epw_reader.h"
 #include "test_util.h"
 #include "tiny_plant.h"
 
@@ -82,6 +84,36 @@ TEST(CliWeather, WritesTimeSeriesTotalsAndSummary) {
   EXPECT_EQ(j["sky"]["model"], "perez");
   EXPECT_EQ(j["window"]["steps"], 48);
   EXPECT_LT(j["sky"]["worst_horizontal_error"].get<double>(), 1e-4);
+}
+
+TEST(CliWeather, DailyLightIntegralOfAnUnshadedHorizontalLeaf) {
+  // One horizontal 1 m² leaf, nothing else: its top receives DHI + DNI cos z exactly (the
+  // moment rule is exact for an unshaded plane, the sun is one light), its underside the
+  // ground's albedo × the same. DLI = day's J × 0.5 × 4.57e-6 mol per J (the stated PAR
+  // constants), against the weather file's own numbers and the sun the run placed.
+  test::TempDir dir;
+  test::write_file(dir / "leaf.obj", "o leaf\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto r = test::run_cli({"score", dir / "leaf.obj", "--weather", kChicago, "--from", "1979-06-16T06:00Z", "--to",
+                                "1979-06-17T06:00Z", "--lights", "16", "--albedo", "0.25", "-o", dir / "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const WeatherSeries w = read_epw(kChicago);
+  const std::vector<std::size_t> steps =
+      weather_window(w, parse_utc_time("1979-06-16T06:00Z"), parse_utc_time("1979-06-17T06:00Z"));
+  ASSERT_EQ(steps.size(), 24u);
+  const SkyBasis basis = sky_basis(16);
+  WeatherSkyOptions o;
+  o.faces = 16;
+  double joules = 0.0;
+  for (std::size_t s : steps) {
+    const StepSky sky = weather_step_sky(w, s, basis, o);
+    joules += 1.25 * (w.steps[s].dhi_w_m2 + sky.sun_excitance_w_m2 * std::max(0.0, sky.sun.z)) * 3600.0;
+  }
+  const auto daily = read_csv_file(dir / "out/leaf.daily.csv", true);
+  ASSERT_EQ(daily.size(), 2u);  // header and the one local day, 1979-06-16 (UTC−6: 00:00–24:00)
+  EXPECT_EQ(daily[1].cells[0].text, "1979-06-16");
+  EXPECT_NEAR(std::stod(daily[1].cells[3].text), joules * 1e-6, 1e-8 * joules * 1e-6);
+  EXPECT_NEAR(std::stod(daily[1].cells[8].text), joules * 0.5 * 4.57e-6, 1e-8 * joules * 0.5 * 4.57e-6);
+  std::printf("unshaded horizontal leaf, 1979-06-16 at Chicago: DLI %s mol m-2 d-1\n", daily[1].cells[8].text.c_str());
 }
 
 TEST(CliWeather, RefusesWhatTheWeatherFileGives) {

@@ -3,6 +3,7 @@
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/version.h"
+#include "skyleaf/score/weather_daily.h"
 
 #include <nlohmann/json.hpp>
 
@@ -167,6 +168,9 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
                                   {"dhi", dhi * 1e-6},
                                   {"direct_modelled", direct * 1e-6},
                                   {"beam_dropped", dropped * 1e-6}};
+  j["par"] = {{"fraction_of_shortwave", kParFractionOfShortwave},
+              {"umol_per_joule", kMicromolPerJoulePar},
+              {"sources", "Szeicz 1974 (J. Appl. Ecol. 11:617-636); McCree 1972 (Agric. Meteorol. 10:443-453)"}};
   j["samples"] = o.flux.samples;
   j["rays"] = score.rays;
   j["seconds"] = {{"skies", score.sky_seconds}, {"sky_coefficients", score.coefficient_seconds}, {"suns", score.sun_seconds}};

@@ -5,6 +5,7 @@
 ///                              CF time coordinate (the middle of each step) and its bounds,
 ///                              GHI, DNI, DHI and the sun's place per step; xarray reads it.
 ///   OUT/<stem>.weather.csv     per leaf, the energies over the run (MJ) and the mean irradiance
+///   OUT/<stem>.daily.csv       per local day and leaf: energy, PAR and DLI (weather_daily.h)
 ///   OUT/<stem>.weather.json    inputs, steps by how the sun was placed, the worst step's
 ///                              horizontal error, rays, seconds
 #include "skyleaf/core/netcdf_file.h"

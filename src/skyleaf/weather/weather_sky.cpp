@@ -134,7 +134,7 @@ StepSky weather_step_sky(const WeatherSeries& w, std::size_t i, const SkyBasis& 
     std::optional<PerezSky> perez;
     const SkyRadiance radiance = step_radiance(w, s, out, o.model, perez);
     out.perez = perez;
-    for (const Light& l : sky_face_lights(radiance, basis.faces, ExcitanceRule::kMoment))
+    for (const Light& l : sky_face_lights(radiance, basis.faces, ExcitanceRule::kMoment, o.quadrature_sub_levels))
       out.face_moment_w_m2[static_cast<std::size_t>(l.id)] = l.excitance * l.direction;
   }
   double horizontal = 0.0;

@@ -43,6 +43,8 @@ struct WeatherSkyOptions {
   SkyModel model = SkyModel{SkyKind::kPerez, 0};
   int faces = 256;
   double albedo = kDefaultAlbedo;  ///< of a Lambertian ground lit by DHI + DNI cos z
+  /// Levels each face is split into for its moment quadrature; < 0: moment_sub_levels(p).
+  int quadrature_sub_levels = -1;
 };
 
 struct StepSky {
