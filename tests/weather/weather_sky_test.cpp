@@ -88,7 +88,8 @@ TEST(WeatherSky, UniformYearOnUnshadedPlanesIsTheIsotropicTransposition) {
 TEST(WeatherSky, PerezStepsMatchDhiAndReportTheirError) {
   const WeatherSeries w = read_epw(kChicago);
   const SkyBasis basis = sky_basis(256);
-  WeatherSkyOptions o;  // perez, p = 256
+  WeatherSkyOptions o;  // perez, p = 256, the default quadrature
+  o.check_every = 1;
   double worst = 0.0;
   int lit = 0;
   for (std::size_t i = 0; i < w.steps.size(); i += 7) {
@@ -100,6 +101,7 @@ TEST(WeatherSky, PerezStepsMatchDhiAndReportTheirError) {
     EXPECT_NEAR(horizontal, w.steps[i].dhi_w_m2, 1e-9 * w.steps[i].dhi_w_m2) << "line " << w.steps[i].line;
     if (s.sun_state == StepSun::kUp) {
       EXPECT_TRUE(s.perez) << "line " << w.steps[i].line;
+      EXPECT_TRUE(s.checked);
       if (s.sun_zenith_rad < deg_to_rad(80.0)) worst = std::max(worst, std::abs(s.horizontal_error));
     }
     for (const Light& l : step_lights(s, basis)) EXPECT_TRUE(std::isfinite(l.excitance) && l.excitance >= 0.0);

@@ -121,6 +121,12 @@ std::string format_utc_time(UtcTime t) {
   return out + "Z";
 }
 
+int day_of_year(UtcTime t) {
+  const CivilTime c = to_civil(t);
+  const UtcTime jan1 = from_civil({c.year, 1, 1, 0, 0, 0.0});
+  return 1 + static_cast<int>(std::floor((t.unix_seconds - jan1.unix_seconds) / 86400.0));
+}
+
 double julian_day(UtcTime t) {
   return t.unix_seconds / static_cast<double>(kSecondsPerDay) + kUnixEpochJulianDay;
 }

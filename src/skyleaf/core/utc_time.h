@@ -32,6 +32,9 @@ IsoTime parse_iso_time(const std::string& text);
 /// outside the years -32767..32767.
 std::string format_utc_time(UtcTime t);
 
+/// Day of the year (1 = January 1st, UTC) of an instant.
+int day_of_year(UtcTime t);
+
 /// Julian day (UT) of an instant.
 double julian_day(UtcTime t);
 

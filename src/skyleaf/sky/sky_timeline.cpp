@@ -10,12 +10,6 @@
 namespace skyleaf {
 namespace {
 
-int day_of_year(UtcTime t) {
-  const CivilTime c = to_civil(t);
-  const UtcTime jan1 = from_civil({c.year, 1, 1, 0, 0, 0.0});
-  return 1 + static_cast<int>(std::floor((t.unix_seconds - jan1.unix_seconds) / 86400.0));
-}
-
 double pressure_pa(const SkyConditions& c) {
   const double mbar = c.atmosphere.pressure_mbar > 0.0 ? c.atmosphere.pressure_mbar
                                                        : pressure_from_elevation_mbar(c.site.elevation_m);

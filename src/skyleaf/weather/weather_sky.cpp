@@ -1,7 +1,10 @@
 #include "skyleaf/weather/weather_sky.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/sky/clear_sky.h"
+#include "skyleaf/sky/face_quadrature.h"
 #include "skyleaf/sky/hemisphere.h"
+#include "skyleaf/sky/hemisphere_integral.h"
 #include "skyleaf/sky/sky_timeline.h"
 
 #include <cmath>
@@ -32,28 +35,16 @@ UtcTime horizon_crossing(const WeatherSeries& w, const WeatherStep& s, UtcTime a
   return UtcTime{0.5 * (a.unix_seconds + b.unix_seconds)};
 }
 
-// The step's diffuse sky: the model at the sun's place (an instant, so the Perez
-// brightness sees the day's extraterrestrial irradiance), or, when the sun stays below
-// the horizon all step, an isotropic sky, the one shape that needs no sun.
-SkyRadiance step_radiance(const WeatherSeries& w, const WeatherStep& s, const StepSky& out, const SkyModel& model,
-                          std::optional<PerezSky>& perez) {
-  SkyConditions c;
-  c.site = w.site;
-  if (s.pressure_mbar) c.atmosphere.pressure_mbar = *s.pressure_mbar;
-  if (s.dry_bulb_c) c.atmosphere.temperature_c = *s.dry_bulb_c;
-  c.dhi_w_m2 = s.dhi_w_m2;
-  c.dni_w_m2 = out.sun_excitance_w_m2;
-  if (out.sun_state == StepSun::kBelow) {
-    c.model = parse_sky_model("uniform");
-    c.timing = SunTiming::kFixed;
-  } else {
-    c.model = model;
-    c.timing = SunTiming::kInstant;
-    c.at = out.sun_at;
+// The step's radiance, up to a scale: the model for the sun's place, a Perez model
+// with the step's own coefficients (the day's extraterrestrial irradiance in Δ).
+SkyModel step_model(const WeatherStep& s, const StepSky& out, const SkyModel& model, std::optional<PerezSky>& perez) {
+  SkyModel m = model;
+  if (m.kind == SkyKind::kPerez) {
+    perez = perez_sky(s.dhi_w_m2, out.sun_excitance_w_m2, out.sun_zenith_rad,
+                      extraterrestrial_irradiance_w_m2(day_of_year(out.sun_at)));
+    m.perez = *perez;
   }
-  const std::vector<SkyInstant> instants = sky_timeline(c);
-  perez = instants[0].perez;
-  return averaged_radiance(c.model, instants);
+  return m;
 }
 
 }  // namespace
@@ -126,21 +117,36 @@ StepSky weather_step_sky(const WeatherSeries& w, std::size_t i, const SkyBasis& 
   out.ground_excitance_w_m2 = o.albedo * (s.dhi_w_m2 + direct_horizontal);
   if (s.dhi_w_m2 <= 0.0) return out;
 
-  if (out.sun_state == StepSun::kBelow || o.model.kind == SkyKind::kUniform) {
+  const int levels =
+      o.quadrature_sub_levels >= 0 ? o.quadrature_sub_levels : std::max(0, moment_sub_levels(basis.faces) - 2);
+  double horizontal = 0.0;
+  if (out.sun_state != StepSun::kBelow && o.model.kind != SkyKind::kUniform) {
+    out.face_moment_w_m2.assign(static_cast<std::size_t>(basis.faces), Vec3{0.0});
+    const SkyModel model = step_model(s, out, o.model, out.perez);
+    const SkyRadiance radiance(model, {SkyRadiance::term(model, out.sun, 1.0)});
+    for (const Light& l : sky_face_lights(radiance, basis.faces, ExcitanceRule::kMoment, levels)) {
+      out.face_moment_w_m2[static_cast<std::size_t>(l.id)] = l.excitance * l.direction;
+      horizontal += l.excitance * l.direction.z;
+    }
+    if (o.check_every > 0 && i % o.check_every == 0) {
+      const double exact = horizontal_integral([&](const Vec3& d) { return radiance.radiance(d); }, out.sun);
+      out.horizontal_error = exact > 0.0 ? (horizontal - exact) / exact : 0.0;
+      out.checked = true;
+    }
+    if (!(horizontal > 0.0) && out.perez) {
+      // The fit is dark everywhere (dim skies at low Δ): uniform, as gendaymtx does.
+      out.perez->a = out.perez->b = out.perez->c = out.perez->d = out.perez->e = 0.0;
+      out.perez->uniform_fallback = true;
+      horizontal = 0.0;
+    }
+  }
+  if (!(horizontal > 0.0)) {
     // Isotropic: the basis' own shape, scaled (the same numbers as integrating again).
     out.face_moment_w_m2 = basis.uniform_moment;
-  } else {
-    out.face_moment_w_m2.assign(static_cast<std::size_t>(basis.faces), Vec3{0.0});
-    std::optional<PerezSky> perez;
-    const SkyRadiance radiance = step_radiance(w, s, out, o.model, perez);
-    out.perez = perez;
-    for (const Light& l : sky_face_lights(radiance, basis.faces, ExcitanceRule::kMoment, o.quadrature_sub_levels))
-      out.face_moment_w_m2[static_cast<std::size_t>(l.id)] = l.excitance * l.direction;
+    horizontal = 0.0;
+    for (const Vec3& m : out.face_moment_w_m2) horizontal += m.z;
   }
-  double horizontal = 0.0;
-  for (const Vec3& m : out.face_moment_w_m2) horizontal += m.z;
   SKYLEAF_CHECK_MSG(horizontal > 0.0 && std::isfinite(horizontal), "step " << i << ": horizontal " << horizontal);
-  out.horizontal_error = (horizontal - s.dhi_w_m2) / s.dhi_w_m2;
   const double scale = s.dhi_w_m2 / horizontal;
   for (Vec3& m : out.face_moment_w_m2) m *= scale;
   return out;

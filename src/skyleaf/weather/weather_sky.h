@@ -43,8 +43,14 @@ struct WeatherSkyOptions {
   SkyModel model = SkyModel{SkyKind::kPerez, 0};
   int faces = 256;
   double albedo = kDefaultAlbedo;  ///< of a Lambertian ground lit by DHI + DNI cos z
-  /// Levels each face is split into for its moment quadrature; < 0: moment_sub_levels(p).
+  /// Levels each face is split into for its moment quadrature; < 0: two fewer than a
+  /// single sky's moment_sub_levels(p) (at least 0). Each step is scaled to its DHI, so
+  /// the quadrature only has to place the light within the faces: at p = 256 one
+  /// level keeps the horizontal error below 1e-4 (docs/weather.md).
   int quadrature_sub_levels = -1;
+  /// Every how many lit steps the faces' horizontal irradiance is checked against the
+  /// independent hemisphere integral (the step's horizontal_error); 1 checks all.
+  std::size_t check_every = 8;
 };
 
 struct StepSky {
@@ -57,8 +63,10 @@ struct StepSky {
   double sun_excitance_w_m2 = 0.0;          ///< DNI along `sun` (0 when the sun is not up)
   double ground_excitance_w_m2 = 0.0;       ///< albedo × (DHI + DNI cos z), toward −z
   double beam_dropped_w_m2 = 0.0;           ///< DNI of a step whose sun never rose
-  /// (Σ M_k·z before scaling − DHI) / DHI; 0 without diffuse.
+  /// (Σ M_k·z − exact) / exact before scaling, exact the hemisphere integral of the
+  /// step's radiance; 0 when not checked (see check_every) or without diffuse.
   double horizontal_error = 0.0;
+  bool checked = false;
   std::optional<PerezSky> perez;
 };
 
