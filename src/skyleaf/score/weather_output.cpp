@@ -145,10 +145,12 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
                  {"first_step_start", format_utc_time(first.start)},
                  {"last_step_end", format_utc_time(last.end)}};
   std::map<std::string, std::size_t> states;
+  std::size_t checked = 0;
   double dropped = 0.0, ghi = 0.0, dhi = 0.0, direct = 0.0;
   for (std::size_t i = 0; i < score.skies.size(); ++i) {
     const StepSky& s = score.skies[i];
     ++states[step_sun_name(s.sun_state)];
+    checked += s.checked;
     const WeatherStep& step = w.steps[score.steps[i]];
     const double dt = duration_s(w, score.steps[i]);
     dropped += s.beam_dropped_w_m2 * dt;
@@ -161,9 +163,12 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
               {"lights", o.sky.faces},
               {"albedo", o.sky.albedo},
               {"worst_horizontal_error", score.worst_horizontal_error},
+              {"steps_checked", checked},
+              {"check_every", o.sky.check_every},
               {"worst_step_start", format_utc_time(w.steps[score.steps[score.worst_step]].start)},
               {"note", "each step's sky-face moments are scaled so that their horizontal irradiance is the step's DHI; "
-                       "the error is that scale's distance from 1"}};
+                       "the error is the faces' quadrature against the hemisphere integral, before that scaling, "
+                       "worst over the checked steps"}};
   j["energy_horizontal_mj_m2"] = {{"ghi_measured", ghi * 1e-6},
                                   {"dhi", dhi * 1e-6},
                                   {"direct_modelled", direct * 1e-6},
