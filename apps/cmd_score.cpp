@@ -92,7 +92,8 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     run_weather_score(a.plants, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
     return;
   }
-  if (a.weather.skip_missing) throw InputError("--skip-missing goes with --weather");
+  for (const char* flag : {"--skip-missing", "--interval", "--interval-label"})
+    if (app.count(flag) > 0) throw InputError(std::string(flag) + " goes with --weather");
   const ScoreOptions options = resolve_score_flags(a.scoring);
   if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);
@@ -158,13 +159,7 @@ void add_score_command(CLI::App& app, Command& command) {
   sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)")->required();
   sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
   add_sky_flags(*sub, args->sky);
-  const std::string weather = "Weather";
-  sub->add_option("--weather", args->weather.file,
-                  "an EPW weather file: score every step (or --from/--to), per-leaf time series (docs/weather.md)")
-      ->group(weather);
-  sub->add_flag("--skip-missing", args->weather.skip_missing,
-                "leave out weather rows with a missing irradiance (9999) instead of refusing the file")
-      ->group(weather);
+  add_weather_flags(*sub, args->weather);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
   add_score_flags(*sub, args->scoring);
   const std::string picture = "Picture";

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,10 +16,16 @@ namespace skyleaf::cli {
 struct WeatherFlags {
   std::string file;
   bool skip_missing = false;
+  std::optional<double> interval_s;       ///< CSV weather: each row's length
+  std::string interval_label = "ending";  ///< CSV weather: what a row's time stands for
 };
 
-/// Runs the weather scoring of `plants`; sky flags other than the model, lights,
-/// albedo and --from/--to/--tz are refused (the weather file gives place and sky).
+/// Registers --weather, --skip-missing, --interval and --interval-label on `app`.
+void add_weather_flags(CLI::App& app, WeatherFlags& flags);
+
+/// Runs the weather scoring of `plants`. An .epw file gives the place; a .csv file
+/// needs --lat and --lon (and takes --elevation). Sky flags other than the model,
+/// lights, albedo and --from/--to/--tz are refused (the weather gives the sky).
 void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& weather, const SkyFlags& sky,
                        const ScoreFlags& scoring, const std::string& output, bool quiet, const CLI::App& app,
                        std::ostream& out);

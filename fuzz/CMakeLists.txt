@@ -11,7 +11,9 @@ set(SKYLEAF_FUZZ_SANITIZERS address,undefined)
 set(SKYLEAF_READER_SOURCES
   core/error.cpp core/atomic_file.cpp core/number_text.cpp sky/light.cpp sky/lights_io.cpp
   mesh/mesh.cpp mesh/mesh_io.cpp mesh/obj_reader.cpp mesh/ply_reader.cpp mesh/mesh_leaves.cpp
-  core/utc_time.cpp weather/epw_reader.cpp)
+  core/utc_time.cpp core/text_file.cpp weather/epw_reader.cpp
+  core/csv_reader.cpp core/time_zone.cpp sky/solar_position.cpp sky/clear_sky.cpp
+  weather/decomposition.cpp weather/csv_weather.cpp)
 list(TRANSFORM SKYLEAF_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/skyleaf/)
 
 add_library(skyleaf_readers_fuzz STATIC ${SKYLEAF_READER_SOURCES})
@@ -20,9 +22,9 @@ target_compile_definitions(skyleaf_readers_fuzz PUBLIC GLM_FORCE_XYZW_ONLY)
 # Any UB aborts (no recover), so libFuzzer records it as a crash.
 target_compile_options(skyleaf_readers_fuzz PUBLIC -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer-no-link,${SKYLEAF_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
-target_link_libraries(skyleaf_readers_fuzz PUBLIC glm::glm PRIVATE skyleaf_warnings)
+target_link_libraries(skyleaf_readers_fuzz PUBLIC glm::glm date::date date::date-tz PRIVATE skyleaf_warnings)
 
-foreach(target obj ply lights epw)
+foreach(target obj ply lights epw weather_csv)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE skyleaf_readers_fuzz skyleaf_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,${SKYLEAF_FUZZ_SANITIZERS})

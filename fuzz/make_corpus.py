@@ -127,3 +127,12 @@ put("epw", "leap_day_left_out_crlf.epw", (epw_header + "DATA PERIODS,1,1,Data,Su
     epw_day(1980, 2, 28, 300) + epw_day(1980, 3, 1, 320)).replace("\n", "\r\n"))
 put("epw", "year_end.epw", epw_header + "DATA PERIODS,1,1,Data,Sunday, 12/31, 1/ 1\n" +
     epw_day(2001, 12, 31, 100) + epw_day(2002, 1, 1, 120))
+# ------------------------------------------------------------------ CSV weather
+put("weather_csv", "all_three.csv", "time,ghi,dni,dhi\n" + "".join(
+    f"1979-06-16T{h:02d}:00:00-06:00,{g},{2 * g},{g // 3}\n" for h, g in
+    [(8, 100), (9, 250), (10, 400), (11, 520), (12, 600)]))
+put("weather_csv", "ghi_only_crlf.csv", ("# GHI alone: the Erbs split\ntime,ghi\n" + "".join(
+    f"2026-06-21T{h:02d}:00Z,{g}\n" for h, g in [(16, 300), (17, 450), (18, 500), (19, 480)])).replace("\n", "\r\n"))
+put("weather_csv", "ghi_dhi_quoted.csv", 'time,"ghi",dhi\n' + "".join(
+    f"1979-06-16T{h:02d}:30:00-06:00,{g},{g // 2}\n" for h, g in [(9, 200), (10, 300), (11, 350)]))
+put("weather_csv", "dni_dhi_local.csv", "time,dni,dhi\n1979-06-16T12:00:00-06:00,500,120\n1979-06-16T13:00:00-06:00,480,130\n")

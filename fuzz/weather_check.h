@@ -17,7 +17,7 @@ inline std::string weather_inconsistency(const WeatherSeries& w) {
     const double length = s.end.unix_seconds - s.start.unix_seconds;
     if (!std::isfinite(s.start.unix_seconds) || !(length > 0.0)) return "step of no length at line " + std::to_string(s.line);
     for (double v : {s.ghi_w_m2, s.dni_w_m2, s.dhi_w_m2})
-      if (!std::isfinite(v) || v < 0.0 || v >= 9999.0) return "irradiance out of range at line " + std::to_string(s.line);
+      if (!std::isfinite(v) || v < 0.0 || v > kMaxIrradianceWm2) return "irradiance out of range at line " + std::to_string(s.line);
     if (s.dhi_w_m2 > s.ghi_w_m2) return "DHI above GHI at line " + std::to_string(s.line);
     if (s.dry_bulb_c && !std::isfinite(*s.dry_bulb_c)) return "non-finite temperature";
     if (s.pressure_mbar && !std::isfinite(*s.pressure_mbar)) return "non-finite pressure";

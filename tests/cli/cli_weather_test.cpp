@@ -116,6 +116,28 @@ TEST(CliWeather, DailyLightIntegralOfAnUnshadedHorizontalLeaf) {
   std::printf("unshaded horizontal leaf, 1979-06-16 at Chicago: DLI %s mol m-2 d-1\n", daily[1].cells[8].text.c_str());
 }
 
+TEST(CliWeather, CsvWeatherWithGhiAloneIsSplitAndCounted) {
+  test::TempDir dir;
+  const std::string plant = test::write_tiny_plant(dir);
+  std::string csv = "time,ghi\n";
+  for (int h = 1; h <= 24; ++h) {
+    const double ghi = std::max(0.0, 800.0 * std::sin(3.14159265 * (h - 6.5) / 14.0));
+    char t[24];
+    std::snprintf(t, sizeof t, "2026-06-%02dT%02d:00", h == 24 ? 22 : 21, h % 24);
+    csv += std::string(t) + "," + std::to_string(ghi) + "\n";  // each hour labelled by its end
+  }
+  test::write_file(dir / "day.csv", csv);
+  const auto r = test::run_cli({"score", plant, "--weather", dir / "day.csv", "--lat", "51.97", "--lon", "5.67",
+                                "--tz", "Etc/GMT-1", "--lights", "16", "-o", dir / "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(dir / "out/tiny.weather.json"));
+  EXPECT_EQ(j["window"]["steps"], 24);
+  EXPECT_GT(j["weather"]["split_by_erbs_1982"].get<int>(), 10);
+  const auto no_place = test::run_cli({"score", plant, "--weather", dir / "day.csv", "--tz", "Etc/GMT-1", "-o", dir / "o2"});
+  EXPECT_EQ(no_place.code, 2);
+  EXPECT_NE(no_place.err.find("give --lat and --lon"), std::string::npos) << no_place.err;
+}
+
 TEST(CliWeather, RefusesWhatTheWeatherFileGives) {
   test::TempDir dir;
   const std::string plant = test::write_tiny_plant(dir);

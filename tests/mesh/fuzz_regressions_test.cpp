@@ -6,6 +6,7 @@
 #include "../../fuzz/lights_check.h"
 #include "../../fuzz/mesh_check.h"
 #include "../../fuzz/weather_check.h"
+#include "skyleaf/weather/csv_weather.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/sky/lights_io.h"
 #include "skyleaf/mesh/mesh_io.h"
@@ -58,6 +59,12 @@ bool clean(const std::string& target, const std::string& path) {
   if (target == "lights")
     return expect_clean(path, [&] { return fuzz::lights_inconsistency(read_lights_csv(path), path); });
   if (target == "epw") return expect_clean(path, [&] { return fuzz::weather_inconsistency(read_epw(path)); });
+  if (target == "weather_csv")
+    return expect_clean(path, [&] {
+      CsvWeatherOptions o;
+      o.site = {41.98, -87.92, 201.0};
+      return fuzz::weather_inconsistency(read_csv_weather(path, o));
+    });
   return expect_clean(path, [&] {
     MeshLoadReport report;
     const Mesh mesh = load_mesh(path, MeshLoadOptions{}, &report);
@@ -67,7 +74,7 @@ bool clean(const std::string& target, const std::string& path) {
 
 TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
   std::size_t files = 0;
-  for (const char* target : {"obj", "ply", "lights", "epw"})
+  for (const char* target : {"obj", "ply", "lights", "epw", "weather_csv"})
     for (const std::string& path : files_in(kRegressions / target)) {
       const bool accepted = clean(target, path);
       // A file named reject_* was once accepted or crashed where it must be refused.
@@ -82,7 +89,7 @@ TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
 TEST(FuzzRegressions, EverySeedIsAcceptedAsValid) {
   // The seeds are valid files by construction (fuzz/make_corpus.py): a seed the readers
   // refuse means a reader or a seed changed.
-  for (const char* target : {"obj", "ply", "lights", "epw"}) {
+  for (const char* target : {"obj", "ply", "lights", "epw", "weather_csv"}) {
     const auto seeds = files_in(kSeeds / target);
     EXPECT_GE(seeds.size(), 4u) << target;
     for (const std::string& path : seeds) EXPECT_TRUE(clean(target, path)) << path << " was refused";

@@ -131,6 +131,9 @@ TEST(EpwReader, MissingIrradianceIsAnErrorOrCountedWhenSkipped) {
 TEST(EpwReader, BadRowsNameTheLineAndWhatWasExpected) {
   EXPECT_EQ(message_of(one_day(9, row(2001, 1, 1, 9, "-5", "0", "0"))),
             "test.epw:17: global horizontal irradiance (field 14) = -5: expected ≥ 0 Wh m-2");
+  EXPECT_EQ(message_of(one_day(9, row(2001, 1, 1, 9, "5000", "0", "0"))),
+            "test.epw:17: global horizontal irradiance (field 14) = 5000: expected at most 2000 Wh m-2 in an hour, or 9999 "
+            "for missing");
   EXPECT_EQ(message_of(one_day(9, row(2001, 1, 1, 9, "100", "0", "120"))),
             "test.epw:17: diffuse horizontal irradiance 120 exceeds global horizontal 100 Wh m-2");
   EXPECT_EQ(message_of(one_day(9, row(2001, 1, 1, 9, "1x", "0", "0"))),

@@ -138,7 +138,11 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
                   {"longitude_deg", w.site.longitude_deg},
                   {"elevation_m", w.site.elevation_m},
                   {"utc_offset_hours", w.utc_offset_hours},
-                  {"skipped_missing", w.repairs.skipped_missing}};
+                  {"skipped_missing", w.repairs.skipped_missing},
+                  {"ghi_by_closure", w.repairs.closed_ghi},
+                  {"dni_by_closure", w.repairs.closed_dni},
+                  {"dhi_by_closure", w.repairs.closed_dhi},
+                  {"split_by_erbs_1982", w.repairs.decomposed_erbs}};
   const WeatherStep& first = w.steps[score.steps.front()];
   const WeatherStep& last = w.steps[score.steps.back()];
   j["window"] = {{"steps", score.steps.size()},

@@ -2,6 +2,7 @@
 
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/number_text.h"
+#include "skyleaf/core/text_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -140,6 +141,9 @@ class Reader {
     if (v >= 9999.0) return std::nullopt;
     if (v < 0.0) fail(l.number, std::string(what) + " (field " + std::to_string(field + 1) + ") = " +
                                     std::string(l.fields[field]) + ": expected ≥ 0 Wh m-2");
+    if (v > kMaxIrradianceWm2)
+      fail(l.number, std::string(what) + " (field " + std::to_string(field + 1) + ") = " + std::string(l.fields[field]) +
+                         ": expected at most 2000 Wh m-2 in an hour, or 9999 for missing");
     return v;
   }
 
@@ -259,11 +263,7 @@ WeatherSeries parse_epw(const std::string& text, const std::string& name, const 
 }
 
 WeatherSeries read_epw(const std::string& path, const EpwOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the weather file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_epw(text.str(), path, options);
+  return parse_epw(read_text_file(path, "the weather file"), path, options);
 }
 
 }  // namespace skyleaf

@@ -13,6 +13,10 @@
 
 namespace skyleaf {
 
+/// The largest irradiance a step may carry: above the solar constant (1361 W m⁻²) by a
+/// margin for cloud-edge bursts in sub-hourly data; anything higher is a unit error.
+inline constexpr double kMaxIrradianceWm2 = 2000.0;
+
 struct WeatherStep {
   UtcTime start, end;  ///< the interval the irradiances are means over, [start, end)
   /// Where the sun is placed for the step: the middle of the interval.
@@ -30,6 +34,8 @@ struct WeatherStep {
 struct WeatherRepairs {
   std::size_t skipped_missing = 0;  ///< steps dropped for a missing irradiance (--skip-missing)
   std::size_t first_skipped_line = 0;
+  std::size_t closed_ghi = 0, closed_dni = 0, closed_dhi = 0;  ///< steps whose value came by closure
+  std::size_t decomposed_erbs = 0;  ///< steps whose DNI and DHI were split from GHI (Erbs et al. 1982)
 };
 
 struct WeatherSeries {
