@@ -57,21 +57,11 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.energy_sky_j.assign(leaves, 0.0);
   out.energy_ground_j.assign(leaves, 0.0);
 
-  // The skies of every step (the expensive part under Perez), in parallel.
-  auto t0 = std::chrono::steady_clock::now();
   const SkyBasis basis = sky_basis(options.sky.faces);
   out.skies.resize(steps.size());
-  tbb::parallel_for(std::size_t{0}, steps.size(),
-                    [&](std::size_t i) { out.skies[i] = weather_step_sky(weather, steps[i], basis, options.sky); });
-  for (std::size_t i = 0; i < steps.size(); ++i)
-    if (std::abs(out.skies[i].horizontal_error) > out.worst_horizontal_error) {
-      out.worst_horizontal_error = std::abs(out.skies[i].horizontal_error);
-      out.worst_step = i;
-    }
-  out.sky_seconds = seconds_since(t0);
 
   // The geometry against the p faces and the ground, once.
-  t0 = std::chrono::steady_clock::now();
+  auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> directions = basis.directions;
   directions.push_back(Vec3{0.0, 0.0, -1.0});
   const DaylightCoefficients sky_c = daylight_coefficients(mesh, receiver, directions, *plant.scene, options.flux);
@@ -87,6 +77,17 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     chunk.sun_w.assign(count * leaves, 0.0);
     chunk.sky_w.assign(count * leaves, 0.0);
     chunk.ground_w.assign(count * leaves, 0.0);
+    // The chunk's skies (the expensive part under Perez), in parallel: only a chunk's
+    // face moments are ever held, p × chunk_steps of them.
+    t0 = std::chrono::steady_clock::now();
+    tbb::parallel_for(first, first + count,
+                      [&](std::size_t i) { out.skies[i] = weather_step_sky(weather, steps[i], basis, options.sky); });
+    for (std::size_t i = first; i < first + count; ++i)
+      if (std::abs(out.skies[i].horizontal_error) > out.worst_horizontal_error) {
+        out.worst_horizontal_error = std::abs(out.skies[i].horizontal_error);
+        out.worst_step = i;
+      }
+    out.sky_seconds += seconds_since(t0);
     // The suns of the chunk, traced together.
     t0 = std::chrono::steady_clock::now();
     std::vector<Vec3> suns;

@@ -3,7 +3,8 @@
 /// basis (weather_sky.h), the geometry traced once against the basis and the ground
 /// (daylight_coefficients.h) and once against each step's sun, and each leaf's flux at
 /// every step as a product of the two, streamed out in chunks of steps so that memory
-/// stays O(leaves × (p + chunk)) however long the run.
+/// stays O(leaves × p + (leaves + p) × chunk) however long the run (plus a few numbers
+/// per step for the summary).
 #include "skyleaf/score/score.h"
 #include "skyleaf/weather/weather_sky.h"
 
