@@ -19,8 +19,6 @@ double duration_s(const WeatherSeries& w, std::size_t step) {
   return w.steps[step].end.unix_seconds - w.steps[step].start.unix_seconds;
 }
 
-std::string model_name(const WeatherScoreOptions& o) { return o.sky.model.name(); }
-
 }  // namespace
 
 WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherSeries& w,
@@ -37,7 +35,7 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
   f.attribute("source", std::string("skyleaf ") + skyleaf_version());
   f.attribute("weather_file", w.source);
   f.attribute("station", w.station);
-  f.attribute("sky_model", model_name(options));
+  f.attribute("sky_model", options.sky.model.name());
   f.attribute("sky_lights", std::to_string(options.sky.faces));
   const std::string since = "seconds since 1970-01-01 00:00:00";
   const int t = f.variable("time", {time}, {{"units", since}, {"calendar", "standard"}, {"standard_name", "time"},
@@ -163,7 +161,7 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
     direct += s.sun_excitance_w_m2 * std::max(0.0, s.sun.z) * dt;
   }
   j["steps_by_sun_placement"] = states;
-  j["sky"] = {{"model", model_name(o)},
+  j["sky"] = {{"model", o.sky.model.name()},
               {"lights", o.sky.faces},
               {"albedo", o.sky.albedo},
               {"worst_horizontal_error", score.worst_horizontal_error},

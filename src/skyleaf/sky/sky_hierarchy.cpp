@@ -3,7 +3,6 @@
 #include "skyleaf/core/error.h"
 #include "skyleaf/sky/hemisphere.h"
 
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,6 @@
 #include "skyleaf/sky/face_quadrature.h"
 #include "skyleaf/sky/hemisphere.h"
 #include "skyleaf/sky/hemisphere_integral.h"
-#include "skyleaf/sky/sky_timeline.h"
 
 #include <cmath>
 
