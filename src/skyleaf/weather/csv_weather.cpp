@@ -14,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace skyleaf {
 
@@ -142,6 +143,10 @@ WeatherSeries parse_csv_weather(const std::string& text, const std::string& name
       s.ghi_w_m2 = *ghi, s.dni_w_m2 = d.dni_w_m2, s.dhi_w_m2 = d.dhi_w_m2;
       ++w.repairs.decomposed_erbs;
     }
+    // A derived value can exceed the cap that each given value passed (DHI + DNI·cos z).
+    for (const auto& [what, v] : {std::pair{"GHI", s.ghi_w_m2}, std::pair{"DNI", s.dni_w_m2}, std::pair{"DHI", s.dhi_w_m2}})
+      if (v > kMaxIrradianceWm2)
+        fail(name, line, std::string(what) + " " + number_text(v) + " W m-2 derived from the other columns: expected at most 2000 W m-2");
     if (s.dhi_w_m2 > s.ghi_w_m2 + 1e-9)
       fail(name, line, "DHI " + number_text(s.dhi_w_m2) + " exceeds GHI " + number_text(s.ghi_w_m2) + " W m-2");
     w.steps.push_back(s);
