@@ -47,7 +47,8 @@ void add_sky_flags(CLI::App& app, SkyFlags& f) {
   const std::string lights = "Lights";
   app.add_option("--lights,-p", f.discretize.lights, "sky lights p = 4, 16, 64, 256, …, 65536")->group(lights);
   app.add_option("--excitance", f.excitance, "moment (default), corners or paper (eq. 7 literal)")->group(lights);
-  app.add_option("--ground", f.ground, "physical (default: b x global horizontal), paper (eq. 9) or none")
+  app.add_option("--ground", f.ground, "physical (default: one light of b x global horizontal), paper (eq. 9), none; with --weather also "
+                 "hemisphere (its default: a Lambertian lower hemisphere)")
       ->group(lights);
   app.add_option("--albedo", f.discretize.albedo, "ground albedo b in [0, 1] (default 0.2)")->group(lights);
   app.add_option("--sun-merge", f.discretize.sun_merge_deg,

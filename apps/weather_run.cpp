@@ -73,7 +73,7 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
                        std::ostream& out) {
   for (const char* flag : {"--sky", "--pressure", "--temperature", "--at", "--steps",
                            "--time-rule", "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
-                           "--aod500", "--water", "--ozone", "--excitance", "--ground", "--refine", "--tolerance",
+                           "--aod500", "--water", "--ozone", "--excitance", "--refine", "--tolerance",
                            "--render", "--sun-merge"})
     if (app.count(flag) > 0)
       throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
@@ -84,9 +84,10 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
   options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
   options.sky.faces = sky.discretize.lights;
   options.sky.albedo = sky.discretize.albedo;
+  options.sky.ground = app.count("--ground") > 0 ? parse_ground_rule(sky.ground) : GroundRule::kHemisphere;
   const ScoreOptions score_options = resolve_score_flags(scoring);
   options.flux = score_options.flux;
-  sky_basis(options.sky.faces);  // validates p before any work
+  ground_directions(sky_basis(options.sky.faces), options.sky.ground);  // validates p and the ground before any work
   check_output_directory(output);
   make_directories(output);
   for (const std::string& plant : plants) {

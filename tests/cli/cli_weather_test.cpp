@@ -142,7 +142,8 @@ TEST(CliWeather, RefusesWhatTheWeatherFileGives) {
   test::TempDir dir;
   const std::string plant = test::write_tiny_plant(dir);
   for (const std::vector<std::string>& extra :
-       {std::vector<std::string>{"--at", "2026-06-21T12:00Z"}, {"--lat", "10"}, {"--dhi", "100"}, {"--sky", "x"}}) {
+       {std::vector<std::string>{"--at", "2026-06-21T12:00Z"}, {"--lat", "10"}, {"--dhi", "100"}, {"--sky", "x"},
+        {"--ground", "paper"}}) {
     std::vector<std::string> args = {"score", plant, "--weather", kChicago, "-o", dir / "o"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = test::run_cli(args);

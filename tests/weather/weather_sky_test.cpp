@@ -1,6 +1,7 @@
 // Skies per weather step over a fixed basis, on the Chicago TMY3 year: unshaded planes
 // against the isotropic transposition under the uniform model, the Perez year's
 // horizontal exactness, and the treatment of hours whose mid-hour sun is down.
+#include "skyleaf/core/error.h"
 #include "skyleaf/weather/epw_reader.h"
 #include "skyleaf/weather/weather_sky.h"
 
@@ -57,7 +58,9 @@ TEST(WeatherSky, UniformYearOnUnshadedPlanesIsTheIsotropicTransposition) {
       iso[k] += s.sun_excitance_w_m2 * std::max(0.0, glm::dot(s.sun, n)) +
                 w.steps[i].dhi_w_m2 * (1.0 + std::cos(beta)) / 2.0;
       ground_ours[k] += on_plane(lights, n, LightKind::kGround);
-      ground_ref[k] += s.ground_excitance_w_m2 * (1.0 - std::cos(beta)) / 2.0;
+      // + albedo·GHI·(1 − cos β)/2: a Lambertian lower hemisphere, GHI the modelled one.
+      const double ghi = w.steps[i].dhi_w_m2 + s.sun_excitance_w_m2 * std::max(0.0, s.sun.z);
+      ground_ref[k] += 0.2 * ghi * (1.0 - std::cos(beta)) / 2.0;
     }
   }
   // Horizontal: exact by construction (each step's faces scaled to its DHI).
@@ -68,10 +71,18 @@ TEST(WeatherSky, UniformYearOnUnshadedPlanesIsTheIsotropicTransposition) {
     std::printf("uniform year, tilt %3.0f azimuth %3.0f: sky+sun %.6f of isotropic\n", kPlanes[k].tilt_deg,
                 kPlanes[k].azimuth_deg, ours[k] / std::max(iso[k], 1e-300));
   }
-  // The ground is one light straight down (the paper's): right for the horizontal and
-  // the downward plane, not for walls (a Lambertian lower hemisphere gives them half).
+  // The ground (default: a Lambertian lower hemisphere on the mirrored basis): exact on
+  // the downward plane, nothing on the horizontal, the discretization error on walls.
   EXPECT_NEAR(ground_ours[kPlanes.size() - 1], ground_ref[kPlanes.size() - 1], 1e-9 * ground_ref.back());
   EXPECT_EQ(ground_ours[0], 0.0);
+  for (std::size_t k = 1; k + 1 < kPlanes.size(); ++k) {
+    // Relative to the whole ground (the downward plane's): a 30° plane sees 7 % of it.
+    EXPECT_NEAR(ground_ours[k], ground_ref[k], 1e-3 * ground_ref.back()) << "tilt " << kPlanes[k].tilt_deg;
+    const double total = (ours[k] + ground_ours[k]) / (iso[k] + ground_ref[k]);
+    EXPECT_NEAR(total, 1.0, 1e-3) << "tilt " << kPlanes[k].tilt_deg << " azimuth " << kPlanes[k].azimuth_deg;
+    std::printf("uniform year, tilt %3.0f azimuth %3.0f: ground %.6f, all %.6f of isotropic + albedo\n",
+                kPlanes[k].tilt_deg, kPlanes[k].azimuth_deg, ground_ours[k] / ground_ref[k], total);
+  }
   // Every step is accounted for; the beam of hours whose sun never rose is counted.
   int total = 0;
   for (const auto& [state, n] : states) total += n;
@@ -83,6 +94,35 @@ TEST(WeatherSky, UniformYearOnUnshadedPlanesIsTheIsotropicTransposition) {
   // (geometric); with refraction (apparent zenith 90°) the sunlit part is found in more.
   EXPECT_GT(states[StepSun::kMoved], 250);
   EXPECT_LT(dropped, 1e-3 * dhi_sum);
+}
+
+TEST(WeatherSky, GroundRulesOnUnshadedPlanes) {
+  // One step at noon on 1979-06-16: the single light toward −z gives a plane of tilt β
+  // albedo·GHI·max(0, −cos β), the hemisphere albedo·GHI·(1 − cos β)/2, none nothing.
+  const WeatherSeries w = read_epw(kChicago);
+  const std::vector<std::size_t> noon = {std::size_t{24 * 166 + 12}};
+  const SkyBasis basis = sky_basis(1024);
+  for (GroundRule rule : {GroundRule::kHemisphere, GroundRule::kPhysical, GroundRule::kNone}) {
+    WeatherSkyOptions o;
+    o.faces = 1024;
+    o.ground = rule;
+    const StepSky s = weather_step_sky(w, noon[0], basis, o);
+    const double g = 0.2 * (w.steps[noon[0]].dhi_w_m2 + s.sun_excitance_w_m2 * s.sun.z);
+    ASSERT_GT(g, 10.0);
+    const std::vector<Light> lights = step_lights(s, basis);
+    for (double tilt_deg : {0.0, 45.0, 90.0, 135.0, 180.0}) {
+      const double beta = deg_to_rad(tilt_deg);
+      const Vec3 n = direction_from_zenith_azimuth(beta, deg_to_rad(180.0));
+      const double got = on_plane(lights, n, LightKind::kGround);
+      const double want = rule == GroundRule::kNone       ? 0.0
+                          : rule == GroundRule::kPhysical ? g * std::max(0.0, -std::cos(beta))
+                                                          : g * (1.0 - std::cos(beta)) / 2.0;
+      EXPECT_NEAR(got, want, 2e-3 * g) << ground_rule_name(rule) << " tilt " << tilt_deg;
+    }
+  }
+  WeatherSkyOptions paper;
+  paper.ground = GroundRule::kPaper;
+  EXPECT_THROW(weather_step_sky(w, noon[0], basis, paper), InputError);
 }
 
 TEST(WeatherSky, PerezStepsMatchDhiAndReportTheirError) {

@@ -164,6 +164,7 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
   j["sky"] = {{"model", o.sky.model.name()},
               {"lights", o.sky.faces},
               {"albedo", o.sky.albedo},
+              {"ground", ground_rule_name(o.sky.ground)},
               {"worst_horizontal_error", score.worst_horizontal_error},
               {"steps_checked", checked},
               {"check_every", o.sky.check_every},

@@ -63,11 +63,19 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   // The geometry against the p faces and the ground, once.
   auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> directions = basis.directions;
-  directions.push_back(Vec3{0.0, 0.0, -1.0});
+  for (const Vec3& d : ground_directions(basis, options.sky.ground)) directions.push_back(d);
   const DaylightCoefficients sky_c = daylight_coefficients(mesh, receiver, directions, *plant.scene, options.flux);
   out.rays += sky_c.rays;
-  out.coefficient_seconds = seconds_since(t0);
   const std::size_t p = basis.faces;
+  // The ground is uniform: its coefficients fold into one number per leaf, the flux of
+  // a ground whose downward plane gets 1 W m-2.
+  const std::vector<Vec3> ground_moments = unit_ground_moments(basis, options.sky.ground);
+  std::vector<double> unit_ground_w(leaves, 0.0);
+  for (std::size_t l = 0; l < leaves; ++l)
+    for (std::size_t k = 0; k < ground_moments.size(); ++k)
+      unit_ground_w[l] += glm::dot(ground_moments[k], sky_c.at(out.leaves[l].leaf, p + k));
+  for (double& g : unit_ground_w) g = std::max(0.0, g);
+  out.coefficient_seconds = seconds_since(t0);
 
   for (std::size_t first = 0; first < steps.size(); first += options.chunk_steps) {
     const std::size_t count = std::min(options.chunk_steps, steps.size() - first);
@@ -109,7 +117,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
         for (std::size_t k = 0; k < sky.face_moment_w_m2.size(); ++k)
           diffuse += glm::dot(sky.face_moment_w_m2[k], sky_c.at(leaf, k));
         chunk.sky_w[s * leaves + l] = std::max(0.0, diffuse);
-        chunk.ground_w[s * leaves + l] = sky.ground_excitance_w_m2 * glm::dot(Vec3{0.0, 0.0, -1.0}, sky_c.at(leaf, p));
+        chunk.ground_w[s * leaves + l] = sky.ground_excitance_w_m2 * unit_ground_w[l];
         if (sun_of_step[s] != SIZE_MAX)
           chunk.sun_w[s * leaves + l] =
               sky.sun_excitance_w_m2 * glm::dot(sky.sun, sun_c.at(leaf, sun_of_step[s]));

@@ -27,6 +27,7 @@ const char* ground_rule_name(GroundRule g) {
   switch (g) {
     case GroundRule::kPhysical: return "physical";
     case GroundRule::kPaper: return "paper";
+    case GroundRule::kHemisphere: return "hemisphere";
     case GroundRule::kNone: return "none";
   }
   return "?";
@@ -35,8 +36,9 @@ const char* ground_rule_name(GroundRule g) {
 GroundRule parse_ground_rule(const std::string& s) {
   if (s == "physical") return GroundRule::kPhysical;
   if (s == "paper") return GroundRule::kPaper;
+  if (s == "hemisphere") return GroundRule::kHemisphere;
   if (s == "none") return GroundRule::kNone;
-  throw InputError("unknown ground rule '" + s + "' (expected physical, paper or none)");
+  throw InputError("unknown ground rule '" + s + "' (expected physical, paper, hemisphere or none)");
 }
 
 std::vector<Light> sky_face_lights(const SkyRadiance& radiance, int p, ExcitanceRule rule, int sub_levels) {

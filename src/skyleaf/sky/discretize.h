@@ -21,6 +21,10 @@ enum class ExcitanceRule {
 enum class GroundRule {
   kPhysical,  ///< E = b · E_h, global horizontal irradiance (sun included): Lambertian ground
   kPaper,     ///< the literal eq. 9: E = b · Σ_k E_k over the sky lights
+  /// A Lambertian lower hemisphere of radiance b · E_h / π, one light per mirrored sky
+  /// face (weather runs only, weather/weather_sky.h): a plane of tilt β gets
+  /// b · E_h · (1 − cos β) / 2 where the single light gives b · E_h · max(0, −cos β).
+  kHemisphere,
   kNone,
 };
 

@@ -20,6 +20,9 @@ void validate(const DiscretizeOptions& o) {
     os << "--albedo " << o.albedo << " is outside [0, 1]";
     throw InputError(os.str());
   }
+  if (o.ground == GroundRule::kHemisphere)
+    throw InputError("--ground hemisphere is for weather runs (--weather); a single sky keeps one ground light "
+                     "(physical, paper or none)");
   if (!(o.sun_merge_deg >= 0.0 && o.sun_merge_deg <= 10.0)) {
     std::ostringstream os;
     os << "sun merge angle " << o.sun_merge_deg << " degrees is outside [0, 10]";

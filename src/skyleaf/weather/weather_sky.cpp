@@ -23,6 +23,11 @@ SolarPosition sun_of(const WeatherSeries& w, const WeatherStep& s, UtcTime t) {
 
 bool up(const SolarPosition& p) { return p.zenith_rad < kHalfPi; }
 
+[[noreturn]] void refuse_paper_ground() {
+  throw InputError("--ground paper (eq. 9) sums the lights of one sky and does not go with --weather: use "
+                   "hemisphere (the default), physical or none");
+}
+
 // The instant in [a, b] where the sun crosses the horizon (up at one end only), to a
 // second: SPA is smooth and monotonic over an hour near sunrise and sunset.
 UtcTime horizon_crossing(const WeatherSeries& w, const WeatherStep& s, UtcTime a, UtcTime b) {
@@ -83,9 +88,11 @@ StepSky weather_step_sky(const WeatherSeries& w, std::size_t i, const SkyBasis& 
   } else {
     throw InputError("weather skies take --model perez, uniform, overcast, clear or cie:N");
   }
+  if (o.ground == GroundRule::kPaper) refuse_paper_ground();
   const WeatherStep& s = w.steps[i];
   StepSky out;
   out.step = i;
+  out.ground = o.ground;
   out.sun_at = s.sun_at();
   if (s.ghi_w_m2 <= 0.0 && s.dni_w_m2 <= 0.0 && s.dhi_w_m2 <= 0.0) return out;
 
@@ -113,7 +120,7 @@ StepSky weather_step_sky(const WeatherSeries& w, std::size_t i, const SkyBasis& 
     out.sun_excitance_w_m2 = s.dni_w_m2;
   }
   const double direct_horizontal = out.sun_excitance_w_m2 * std::max(0.0, out.sun.z);
-  out.ground_excitance_w_m2 = o.albedo * (s.dhi_w_m2 + direct_horizontal);
+  if (o.ground != GroundRule::kNone) out.ground_excitance_w_m2 = o.albedo * (s.dhi_w_m2 + direct_horizontal);
   if (s.dhi_w_m2 <= 0.0) return out;
 
   const int levels =
@@ -151,6 +158,29 @@ StepSky weather_step_sky(const WeatherSeries& w, std::size_t i, const SkyBasis& 
   return out;
 }
 
+std::vector<Vec3> ground_directions(const SkyBasis& basis, GroundRule ground) {
+  switch (ground) {
+    case GroundRule::kHemisphere: {
+      std::vector<Vec3> out;
+      for (const Vec3& d : basis.directions) out.push_back(Vec3{d.x, d.y, -d.z});
+      return out;
+    }
+    case GroundRule::kPhysical: return {Vec3{0.0, 0.0, -1.0}};
+    case GroundRule::kNone: return {};
+    case GroundRule::kPaper: break;
+  }
+  refuse_paper_ground();
+}
+
+std::vector<Vec3> unit_ground_moments(const SkyBasis& basis, GroundRule ground) {
+  if (ground != GroundRule::kHemisphere) return ground_directions(basis, ground);
+  double down = 0.0;
+  for (const Vec3& m : basis.uniform_moment) down += m.z;
+  std::vector<Vec3> out;
+  for (const Vec3& m : basis.uniform_moment) out.push_back(Vec3{m.x, m.y, -m.z} / down);
+  return out;
+}
+
 std::vector<Light> step_lights(const StepSky& sky, const SkyBasis& basis) {
   std::vector<Light> out;
   for (std::size_t k = 0; k < sky.face_moment_w_m2.size(); ++k) {
@@ -174,13 +204,16 @@ std::vector<Light> step_lights(const StepSky& sky, const SkyBasis& basis) {
     out.push_back(l);
   }
   if (sky.ground_excitance_w_m2 > 0.0) {
-    Light l;
-    l.id = basis.faces + 1;
-    l.kind = LightKind::kGround;
-    l.direction = Vec3{0.0, 0.0, -1.0};
-    l.excitance = sky.ground_excitance_w_m2;
-    l.solid_angle_sr = kTwoPi;
-    out.push_back(l);
+    const std::vector<Vec3> moments = unit_ground_moments(basis, sky.ground);
+    for (std::size_t k = 0; k < moments.size(); ++k) {
+      Light l;
+      l.id = basis.faces + 1 + static_cast<int>(k);
+      l.kind = LightKind::kGround;
+      l.excitance = sky.ground_excitance_w_m2 * glm::length(moments[k]);
+      l.direction = moments[k] / glm::length(moments[k]);
+      l.solid_angle_sr = sky.ground == GroundRule::kHemisphere ? basis.solid_angles_sr[k] : kTwoPi;
+      out.push_back(l);
+    }
   }
   return out;
 }

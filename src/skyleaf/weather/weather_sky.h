@@ -43,6 +43,9 @@ struct WeatherSkyOptions {
   SkyModel model = SkyModel{SkyKind::kPerez, 0};
   int faces = 256;
   double albedo = kDefaultAlbedo;  ///< of a Lambertian ground lit by DHI + DNI cos z
+  /// kHemisphere (default): the ground as a lower hemisphere on the mirrored basis;
+  /// kPhysical: one light toward −z (today's single sky); kNone. kPaper is refused.
+  GroundRule ground = GroundRule::kHemisphere;
   /// Levels each face is split into for its moment quadrature; < 0: two fewer than a
   /// single sky's moment_sub_levels(p) (at least 0). Each step is scaled to its DHI, so
   /// the quadrature only has to place the light within the faces: at p = 256 one
@@ -61,7 +64,10 @@ struct StepSky {
   Vec3 sun{0.0, 0.0, 1.0};
   std::vector<Vec3> face_moment_w_m2;  ///< M_k over the basis; empty when no diffuse light
   double sun_excitance_w_m2 = 0.0;          ///< DNI along `sun` (0 when the sun is not up)
-  double ground_excitance_w_m2 = 0.0;       ///< albedo × (DHI + DNI cos z), toward −z
+  /// albedo × (DHI + DNI cos z): what a downward plane gets from the ground, spread
+  /// over ground_moments(basis, ground) (0 under GroundRule::kNone).
+  double ground_excitance_w_m2 = 0.0;
+  GroundRule ground = GroundRule::kHemisphere;
   double beam_dropped_w_m2 = 0.0;           ///< DNI of a step whose sun never rose
   /// (Σ M_k·z − exact) / exact before scaling, exact the hemisphere integral of the
   /// step's radiance; 0 when not checked (see check_every) or without diffuse.
@@ -75,9 +81,17 @@ struct StepSky {
 StepSky weather_step_sky(const WeatherSeries& weather, std::size_t i, const SkyBasis& basis,
                          const WeatherSkyOptions& options);
 
+/// The ground's directions to trace: the basis mirrored below the horizon
+/// (kHemisphere), −z alone (kPhysical) or none; kPaper is an InputError.
+std::vector<Vec3> ground_directions(const SkyBasis& basis, GroundRule ground);
+
+/// The moments along ground_directions of a ground whose downward plane gets 1 W m-2:
+/// the mirrored uniform moments scaled so that Σ M·(−z) = 1 exactly, or −z itself.
+std::vector<Vec3> unit_ground_moments(const SkyBasis& basis, GroundRule ground);
+
 /// The lights of a step sky by the moment rule (sky face k along M_k/|M_k| with
-/// excitance |M_k| and id k; the sun with id p; the ground with id p + 1), leaving out
-/// lights that carry nothing.
+/// excitance |M_k| and id k; the sun with id p; the ground's lights with ids p + 1 …),
+/// leaving out lights that carry nothing.
 std::vector<Light> step_lights(const StepSky& sky, const SkyBasis& basis);
 
 }  // namespace skyleaf
