@@ -92,7 +92,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     run_weather_score(a.plants, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
     return;
   }
-  for (const char* flag : {"--skip-missing", "--interval", "--interval-label"})
+  for (const char* flag : {"--skip-missing", "--interval", "--interval-label", "--quantity", "--every", "--year"})
     if (app.count(flag) > 0) throw InputError(std::string(flag) + " goes with --weather");
   const ScoreOptions options = resolve_score_flags(a.scoring);
   if (a.tolerance_pct) check_tolerance_flags(a, app);

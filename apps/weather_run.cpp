@@ -3,7 +3,8 @@
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
 #include <skyleaf/core/time_zone.h>
-#include <skyleaf/score/weather_daily.h>
+#include <skyleaf/score/weather_periods.h>
+#include <skyleaf/weather/weather_year.h>
 #include <skyleaf/score/weather_output.h>
 #include <skyleaf/weather/csv_weather.h>
 #include <skyleaf/weather/epw_reader.h>
@@ -37,7 +38,9 @@ WeatherSeries read_weather(const WeatherFlags& wf, const SkyFlags& sky, const CL
                          "its rows are hourly, labelled by their end");
     EpwOptions epw;
     epw.skip_missing = wf.skip_missing;
-    return read_epw(wf.file, epw);
+    WeatherSeries w = read_epw(wf.file, epw);
+    if (wf.year) place_in_year(w, *wf.year);
+    return w;
   }
   if (app.count("--lat") == 0 || app.count("--lon") == 0)
     throw InputError("--weather " + wf.file + ": a CSV weather file names no place: give --lat and --lon");
@@ -47,7 +50,9 @@ WeatherSeries read_weather(const WeatherFlags& wf, const SkyFlags& sky, const CL
   o.label = parse_interval_label(wf.interval_label);
   o.interval_s = wf.interval_s;
   o.skip_missing = wf.skip_missing;
-  return read_csv_weather(wf.file, o);
+  WeatherSeries w = read_csv_weather(wf.file, o);
+  if (wf.year) place_in_year(w, *wf.year);
+  return w;
 }
 
 }  // namespace
@@ -65,6 +70,16 @@ void add_weather_flags(CLI::App& app, WeatherFlags& f) {
       ->group(group);
   app.add_option("--interval-label", f.interval_label,
                  "CSV weather: a row's time is the interval's ending (default), starting or middle")
+      ->group(group);
+  app.add_option("--quantity", f.quantity,
+                 "weather: the time series and totals in shortwave W (default), par (W of PAR) or ppfd (umol s-1)")
+      ->group(group);
+  app.add_option("--year", f.year,
+                 "weather: place every row in this calendar year (a typical-year file's months come from different "
+                 "years); needs a leap year if the file has February 29")
+      ->group(group);
+  app.add_option("--every", f.every,
+                 "weather: period tables: day (daily.csv, always written), month (monthly.csv) or year (yearly.csv)")
       ->group(group);
 }
 
@@ -84,6 +99,8 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
   options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
   options.sky.faces = sky.discretize.lights;
   options.sky.albedo = sky.discretize.albedo;
+  options.quantity = parse_light_quantity(wf.quantity);
+  const WeatherPeriod every = parse_weather_period(wf.every);
   options.sky.ground = app.count("--ground") > 0 ? parse_ground_rule(sky.ground) : GroundRule::kHemisphere;
   const ScoreOptions score_options = resolve_score_flags(scoring);
   options.flux = score_options.flux;
@@ -100,14 +117,18 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
     std::vector<int64_t> ids;
     for (const LeafFlux& l : leaves) ids.push_back(leaf_output_id(prepared.mesh, l.leaf));
     WeatherSeriesWriter series(path(".timeseries.nc"), weather, steps, leaves, ids, options);
-    WeatherDays days(weather, steps, leaves.size());
+    WeatherPeriods days(weather, steps, leaves.size(), WeatherPeriod::kDay);
+    std::optional<WeatherPeriods> periods;
+    if (every != WeatherPeriod::kDay) periods.emplace(weather, steps, leaves.size(), every);
     const WeatherScore score = score_weather(prepared, receiver, weather, steps, options, [&](const WeatherChunk& c) {
       series.write(c);
       days.add(c);
+      if (periods) periods->add(c);
     });
     series.commit(score);
     write_text_atomically(path(".daily.csv"), days.csv(score));
-    write_text_atomically(path(".weather.csv"), weather_leaves_csv(score, weather));
+    if (periods) write_text_atomically(path(std::string(".") + weather_period_file(every)), periods->csv(score));
+    write_text_atomically(path(".weather.csv"), weather_leaves_csv(score, weather, options.quantity));
     write_text_atomically(path(".weather.json"), weather_summary_json(score, weather, options, plant));
     if (quiet) continue;
     out << "skyleaf score: " << plant << " over " << steps.size() << " steps of " << weather.source << " ("

@@ -18,9 +18,13 @@ struct WeatherFlags {
   bool skip_missing = false;
   std::optional<double> interval_s;       ///< CSV weather: each row's length
   std::string interval_label = "ending";  ///< CSV weather: what a row's time stands for
+  std::string quantity = "shortwave";     ///< of the time series and the totals
+  std::string every = "day";              ///< period tables: day (daily.csv), month or year as well
+  std::optional<int> year;                ///< restamp every step into this year (typical-year files)
 };
 
-/// Registers --weather, --skip-missing, --interval and --interval-label on `app`.
+/// Registers --weather, --skip-missing, --interval, --interval-label, --quantity and
+/// --every on `app`.
 void add_weather_flags(CLI::App& app, WeatherFlags& flags);
 
 /// Runs the weather scoring of `plants`. An .epw file gives the place; a .csv file

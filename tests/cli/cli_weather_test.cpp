@@ -5,6 +5,7 @@
 #include "skyleaf/core/utc_time.h"
 #include "skyleaf/score/weather_score.h"
 #include "skyleaf/weather/epw_reader.h"
+#include "skyleaf/weather/weather_year.h"
 #include "test_util.h"
 #include "tiny_plant.h"
 
@@ -155,4 +156,100 @@ TEST(CliWeather, RefusesWhatTheWeatherFileGives) {
   EXPECT_NE(missing.err.find("none.epw"), std::string::npos) << missing.err;
   EXPECT_EQ(test::run_cli({"score", plant, "--skip-missing", "-o", dir / "o"}).code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
+
+TEST(CliWeather, PhotonsOfAnUnshadedHorizontalLeafFollowSpitters) {
+  // The top of a lone horizontal leaf gets DHI from the sky and DNI cos z from the sun
+  // exactly, so its photons are Σ 4.57 µmol/J × 0.50 × GHI × (the diffuse share of PAR by
+  // Spitters et al. 1986, itself checked against pvlib) for the sky, and the rest for the
+  // sun; the ground gives the underside 4.57 × 0.50 × albedo × GHI. The PAR total is the
+  // same as with one fraction for both: Spitters only moves PAR between sky and sun.
+  test::TempDir dir;
+  test::write_file(dir / "leaf.obj", "o leaf\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto r = test::run_cli({"score", dir / "leaf.obj", "--weather", kChicago, "--from", "1979-06-16T06:00Z", "--to",
+                                "1979-06-17T06:00Z", "--lights", "16", "--quantity", "ppfd", "--every", "year", "-o",
+                                dir / "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const WeatherSeries w = read_epw(kChicago);
+  const std::vector<std::size_t> steps =
+      weather_window(w, parse_utc_time("1979-06-16T06:00Z"), parse_utc_time("1979-06-17T06:00Z"));
+  const SkyBasis basis = sky_basis(16);
+  WeatherSkyOptions o;
+  o.faces = 16;
+  double sky_umol = 0.0, sun_umol = 0.0, ground_umol = 0.0, mixed = 0.0;
+  for (std::size_t s : steps) {
+    const StepSky sky = weather_step_sky(w, s, basis, o);
+    const double dhi = w.steps[s].dhi_w_m2, beam = sky.sun_excitance_w_m2 * std::max(0.0, sky.sun.z);
+    const double ghi = dhi + beam;
+    const double diffuse_par = ghi > 0.0 && beam > 0.0 && dhi > 0.0 ? spitters_diffuse_par_fraction(dhi / ghi, sky.sun_zenith_rad)
+                               : beam > 0.0                        ? 0.0
+                                                                   : 1.0;
+    mixed += ghi > 0.0 && std::abs(diffuse_par - dhi / ghi) > 0.01;
+    sky_umol += 4.57 * 0.5 * ghi * diffuse_par * 3600.0;
+    sun_umol += 4.57 * 0.5 * ghi * (1.0 - diffuse_par) * 3600.0;
+    ground_umol += 4.57 * 0.5 * 0.2 * ghi * 3600.0;
+  }
+  EXPECT_GT(mixed, 5) << "the day must have hours where the split matters";
+  const auto totals = read_csv_file(dir / "out/leaf.weather.csv", true);
+  ASSERT_EQ(totals.size(), 2u);
+  EXPECT_EQ(totals[0].cells[5].text, "photons_sun_mol");
+  EXPECT_NEAR(std::stod(totals[1].cells[5].text), sun_umol * 1e-6, 1e-8 * sun_umol * 1e-6);
+  EXPECT_NEAR(std::stod(totals[1].cells[6].text), sky_umol * 1e-6, 1e-8 * sky_umol * 1e-6);
+  EXPECT_NEAR(std::stod(totals[1].cells[7].text), ground_umol * 1e-6, 1e-8 * ground_umol * 1e-6);
+  // The time series in µmol s-1 sums to the same totals; the yearly table is the day.
+  int nc = -1;
+  ASSERT_EQ(nc_open((dir / "out/leaf.timeseries.nc").c_str(), NC_NOWRITE, &nc), NC_NOERR);
+  const std::vector<double> sky_series = read_variable(nc, "photon_flux_sky_umol_s", steps.size());
+  const std::vector<double> ppfd = read_variable(nc, "ppfd_umol_m2_s", steps.size());
+  nc_close(nc);
+  double series = 0.0, total = 0.0;
+  for (double v : sky_series) series += v * 3600.0;
+  for (double v : ppfd) total += v * 3600.0;
+  EXPECT_NEAR(series, sky_umol, 1e-9 * sky_umol);
+  EXPECT_NEAR(total, sky_umol + sun_umol + ground_umol, 1e-9 * total);
+  const auto yearly = read_csv_file(dir / "out/leaf.yearly.csv", true);
+  const auto daily = read_csv_file(dir / "out/leaf.daily.csv", true);
+  ASSERT_EQ(yearly.size(), 2u);
+  EXPECT_EQ(yearly[0].cells[0].text, "year");
+  EXPECT_EQ(yearly[1].cells[0].text, "1979");
+  EXPECT_EQ(yearly[1].cells[1].text, "1");  // days
+  EXPECT_EQ(yearly[1].cells[9].text, daily[1].cells[8].text);  // par_mol
+  EXPECT_NEAR(std::stod(daily[1].cells[8].text), (sky_umol + sun_umol + ground_umol) * 1e-6, 1e-8 * total * 1e-6);
+}
+
+TEST(CliWeather, MonthlyTablesAddUpToTheRun) {
+  // A window across a month boundary of the typical year, whose May and June come from
+  // different years until --year puts them in one: the months' energies and PAR add up
+  // to the run's totals, and a month's DLI is its PAR per area over its days.
+  test::TempDir dir;
+  const std::string plant = test::write_tiny_plant(dir);
+  WeatherSeries w = read_epw(kChicago);
+  EXPECT_FALSE(in_time_order(w));
+  place_in_year(w, 2001);
+  EXPECT_TRUE(in_time_order(w));
+  std::size_t june = 0;
+  while (to_civil(UtcTime{w.steps[june].start.unix_seconds + w.utc_offset_hours * 3600.0}).month < 6) ++june;
+  const std::string from = format_utc_time(w.steps[june - 48].start), to = format_utc_time(w.steps[june + 71].end);
+  const auto r = test::run_cli({"score", plant, "--weather", kChicago, "--from", from, "--to", to, "--lights", "16",
+                                "--every", "month", "--year", "2001", "-o", dir / "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto monthly = read_csv_file(dir / "out/tiny.monthly.csv", true);
+  const auto totals = read_csv_file(dir / "out/tiny.weather.csv", true);
+  const std::size_t leaves = totals.size() - 1;
+  ASSERT_EQ(monthly.size(), 1 + 2 * leaves);
+  EXPECT_EQ(monthly[1].cells[1].text, "2");
+  EXPECT_EQ(monthly[1 + leaves].cells[1].text, "3");
+  for (std::size_t l = 0; l < leaves; ++l) {
+    const double sum = std::stod(monthly[1 + l].cells[4].text) + std::stod(monthly[1 + leaves + l].cells[4].text);
+    const double run = std::stod(totals[1 + l].cells[4].text);
+    EXPECT_NEAR(sum, run, 1e-8 * run) << "leaf " << l;
+    const double area = std::stod(totals[1 + l].cells[3].text);
+    EXPECT_NEAR(std::stod(monthly[1 + leaves + l].cells[9].text),
+                std::stod(monthly[1 + leaves + l].cells[8].text) / area / 3.0,
+                2e-8 * std::stod(monthly[1 + leaves + l].cells[9].text));  // 9 digits in the CSV
+  }
+  EXPECT_EQ(monthly[1].cells[0].text, "2001-05");
+  EXPECT_EQ(test::run_cli({"score", plant, "--weather", kChicago, "--every", "week", "-o", dir / "o2"}).code, 2);
+  EXPECT_EQ(test::run_cli({"score", plant, "--weather", kChicago, "--quantity", "lux", "-o", dir / "o2"}).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "o2"));
 }

@@ -1,9 +1,10 @@
 #include "skyleaf/score/weather_output.h"
 
+#include "skyleaf/weather/weather_year.h"
+
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/version.h"
-#include "skyleaf/score/weather_daily.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,7 @@ double duration_s(const WeatherSeries& w, std::size_t step) {
 WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherSeries& w,
                                          const std::vector<std::size_t>& steps, const std::vector<LeafFlux>& leaves,
                                          const std::vector<int64_t>& leaf_ids, const WeatherScoreOptions& options)
-    : path_(path), file_(std::make_unique<NetcdfFile>(path)) {
+    : path_(path), file_(std::make_unique<NetcdfFile>(path)), quantity_(options.quantity) {
   NetcdfFile& f = *file_;
   if (leaves.empty()) throw InputError(path + ": no receiving leaf to write a time series of");
   const int time = f.dimension("time", steps.size());
@@ -37,6 +38,11 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
   f.attribute("station", w.station);
   f.attribute("sky_model", options.sky.model.name());
   f.attribute("sky_lights", std::to_string(options.sky.faces));
+  f.attribute("ground", ground_rule_name(options.sky.ground));
+  f.attribute("quantity", light_quantity_name(quantity_));
+  if (quantity_ != LightQuantity::kShortwave)
+    f.attribute("par_conversion", "PAR = 0.50 x shortwave (Szeicz 1974), split between sky and sun by Spitters et al. "
+                                  "1986 eqs. 9-10; 4.57 umol per J of PAR (McCree 1972)");
   const std::string since = "seconds since 1970-01-01 00:00:00";
   const int t = f.variable("time", {time}, {{"units", since}, {"calendar", "standard"}, {"standard_name", "time"},
                                             {"long_name", "middle of the weather step (UTC)"}, {"bounds", "time_bnds"}});
@@ -49,13 +55,19 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
   zenith_ = f.variable("sun_zenith_deg", {time}, {{"units", "degree"}, {"long_name", "apparent sun zenith angle where the sun was placed"}});
   azimuth_ = f.variable("sun_azimuth_deg", {time}, {{"units", "degree"}, {"long_name", "sun azimuth, clockwise from north"}});
   state_ = f.variable("sun_placement", {time}, {{"long_name", "0 up at mid-step, 1 moved into the sunlit part, 2 below all step, 3 dark"}}, true);
-  const auto per_leaf = [&](const char* name, const char* units, const char* what) {
-    return f.variable(name, {time, leaf}, {{"units", units}, {"long_name", what}});
+  const QuantityUnits u = quantity_units(quantity_);
+  const std::string flux = u.prefix + "flux_", flux_suffix = quantity_ == LightQuantity::kPpfd ? "_umol_s" : "_w";
+  const std::string of = quantity_ == LightQuantity::kShortwave ? "" : quantity_ == LightQuantity::kPar ? " (PAR)" : " (photons)";
+  const auto per_leaf = [&](const std::string& name, const std::string& units, const std::string& what) {
+    return f.variable(name, {time, leaf}, {{"units", units}, {"long_name", what + of}});
   };
-  sun_ = per_leaf("flux_sun_w", "W", "direct beam intercepted by the leaf, mean over the step");
-  sky_ = per_leaf("flux_sky_w", "W", "diffuse sky light intercepted by the leaf, mean over the step");
-  ground_ = per_leaf("flux_ground_w", "W", "light from the ground intercepted by the leaf, mean over the step");
-  irradiance_ = per_leaf("irradiance_w_m2", "W m-2", "intercepted flux per one-sided leaf area");
+  sun_ = per_leaf(flux + "sun" + flux_suffix, u.flux, "direct beam intercepted by the leaf, mean over the step");
+  sky_ = per_leaf(flux + "sky" + flux_suffix, u.flux, "diffuse sky light intercepted by the leaf, mean over the step");
+  ground_ = per_leaf(flux + "ground" + flux_suffix, u.flux, "light from the ground intercepted by the leaf, mean over the step");
+  irradiance_ = per_leaf(quantity_ == LightQuantity::kShortwave ? "irradiance_w_m2"
+                         : quantity_ == LightQuantity::kPar     ? "par_irradiance_w_m2"
+                                                                : "ppfd_umol_m2_s",
+                         u.irradiance, "intercepted flux per one-sided leaf area");
   f.end_definitions();
   std::vector<double> tv, tbv, g, n, d;
   for (std::size_t s : steps) {
@@ -81,16 +93,19 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
 
 void WeatherSeriesWriter::write(const WeatherChunk& c) {
   const std::size_t leaves = leaf_area_m2_.size();
-  std::vector<double> irradiance(c.count * leaves, 0.0);
+  SKYLEAF_CHECK(c.par.size() == c.count);
+  std::vector<double> irradiance(c.count * leaves, 0.0), sun(c.sun_w), sky(c.sky_w), ground(c.ground_w);
   for (std::size_t s = 0; s < c.count; ++s)
     for (std::size_t l = 0; l < leaves; ++l) {
       const std::size_t i = s * leaves + l;
-      const double total = c.sun_w[i] + c.sky_w[i] + c.ground_w[i];
-      irradiance[i] = leaf_area_m2_[l] > 0.0 ? total / leaf_area_m2_[l] : 0.0;
+      sun[i] = in_quantity(quantity_, c.sun_w[i], c.par[s].sun);
+      sky[i] = in_quantity(quantity_, c.sky_w[i], c.par[s].sky);
+      ground[i] = in_quantity(quantity_, c.ground_w[i], c.par[s].ground);
+      irradiance[i] = leaf_area_m2_[l] > 0.0 ? (sun[i] + sky[i] + ground[i]) / leaf_area_m2_[l] : 0.0;
     }
-  file_->write_rows(sun_, c.first, c.count, c.sun_w.data());
-  file_->write_rows(sky_, c.first, c.count, c.sky_w.data());
-  file_->write_rows(ground_, c.first, c.count, c.ground_w.data());
+  file_->write_rows(sun_, c.first, c.count, sun.data());
+  file_->write_rows(sky_, c.first, c.count, sky.data());
+  file_->write_rows(ground_, c.first, c.count, ground.data());
   file_->write_rows(irradiance_, c.first, c.count, irradiance.data());
 }
 
@@ -108,17 +123,29 @@ void WeatherSeriesWriter::commit(const WeatherScore& score) {
   file_->commit();
 }
 
-std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& w) {
+std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& w, LightQuantity q) {
   double seconds = 0.0;
   for (std::size_t s : score.steps) seconds += duration_s(w, s);
+  // Shortwave: energy_*_mj, mean_irradiance_w_m2; PAR: par_energy_*_mj,
+  // mean_par_irradiance_w_m2; PPFD: photons_*_mol, mean_ppfd_umol_m2_s.
+  const std::string total_name = q == LightQuantity::kShortwave ? "energy" : q == LightQuantity::kPar ? "par_energy" : "photons";
+  const std::string unit = q == LightQuantity::kPpfd ? "_mol" : "_mj";
   std::ostringstream os;
-  os << "leaf_id,name,triangles,area_m2,energy_mj,energy_sun_mj,energy_sky_mj,energy_ground_mj,mean_irradiance_w_m2\n";
+  os << "leaf_id,name,triangles,area_m2";
+  for (const char* part : {"", "_sun", "_sky", "_ground"}) os << ',' << total_name << part << unit;
+  os << (q == LightQuantity::kShortwave ? ",mean_irradiance_w_m2" : q == LightQuantity::kPar ? ",mean_par_irradiance_w_m2" : ",mean_ppfd_umol_m2_s")
+     << '\n';
+  const bool sw = q == LightQuantity::kShortwave;
+  const double per_j = q == LightQuantity::kPpfd ? kMicromolPerJoulePar : 1.0;
   for (std::size_t l = 0; l < score.leaves.size(); ++l) {
     const LeafFlux& leaf = score.leaves[l];
-    const double total = score.energy_sun_j[l] + score.energy_sky_j[l] + score.energy_ground_j[l];
+    const double sun = (sw ? score.energy_sun_j[l] : score.par_sun_j[l]) * per_j;
+    const double sky = (sw ? score.energy_sky_j[l] : score.par_sky_j[l]) * per_j;
+    const double ground = (sw ? score.energy_ground_j[l] : score.par_ground_j[l]) * per_j;
+    const double total = sun + sky + ground;
     os << score.leaf_ids[l] << ',' << csv_text(leaf.name) << ',' << leaf.triangles << ',' << csv_number(leaf.leaf_area_m2) << ','
-       << csv_number(total * 1e-6) << ',' << csv_number(score.energy_sun_j[l] * 1e-6) << ','
-       << csv_number(score.energy_sky_j[l] * 1e-6) << ',' << csv_number(score.energy_ground_j[l] * 1e-6) << ','
+       << csv_number(total * 1e-6) << ',' << csv_number(sun * 1e-6) << ',' << csv_number(sky * 1e-6) << ','
+       << csv_number(ground * 1e-6) << ','
        << csv_number(leaf.leaf_area_m2 > 0.0 && seconds > 0.0 ? total / leaf.leaf_area_m2 / seconds : 0.0) << '\n';
   }
   return os.str();
@@ -144,6 +171,7 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
   const WeatherStep& first = w.steps[score.steps.front()];
   const WeatherStep& last = w.steps[score.steps.back()];
   j["window"] = {{"steps", score.steps.size()},
+                 {"file_in_time_order", in_time_order(w)},
                  {"first_step_start", format_utc_time(first.start)},
                  {"last_step_end", format_utc_time(last.end)}};
   std::map<std::string, std::size_t> states;
@@ -176,9 +204,12 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
                                   {"dhi", dhi * 1e-6},
                                   {"direct_modelled", direct * 1e-6},
                                   {"beam_dropped", dropped * 1e-6}};
+  j["quantity"] = light_quantity_name(o.quantity);
   j["par"] = {{"fraction_of_shortwave", kParFractionOfShortwave},
+              {"diffuse_and_direct", "split per step by Spitters et al. 1986 eqs. 9-10; the ground at 0.50"},
               {"umol_per_joule", kMicromolPerJoulePar},
-              {"sources", "Szeicz 1974 (J. Appl. Ecol. 11:617-636); McCree 1972 (Agric. Meteorol. 10:443-453)"}};
+              {"sources", "Szeicz 1974 (J. Appl. Ecol. 11:617-636); Spitters, Toussaint & Goudriaan 1986 (Agric. For. "
+                          "Meteorol. 38:217-229); McCree 1972 (Agric. Meteorol. 10:443-453)"}};
   j["samples"] = o.flux.samples;
   j["rays"] = score.rays;
   j["seconds"] = {{"skies", score.sky_seconds}, {"sky_coefficients", score.coefficient_seconds}, {"suns", score.sun_seconds}};

@@ -5,7 +5,8 @@
 ///                              CF time coordinate (the middle of each step) and its bounds,
 ///                              GHI, DNI, DHI and the sun's place per step; xarray reads it.
 ///   OUT/<stem>.weather.csv     per leaf, the energies over the run (MJ) and the mean irradiance
-///   OUT/<stem>.daily.csv       per local day and leaf: energy, PAR and DLI (weather_daily.h)
+///   OUT/<stem>.daily.csv       per local day and leaf: energy, PAR and DLI (weather_periods.h),
+///                              and monthly.csv or yearly.csv with --every
 ///   OUT/<stem>.weather.json    inputs, steps by how the sun was placed, the worst step's
 ///                              horizontal error, rays, seconds
 #include "skyleaf/core/netcdf_file.h"
@@ -34,12 +35,15 @@ class WeatherSeriesWriter {
   std::string path_;
   std::unique_ptr<NetcdfFile> file_;
   std::vector<double> leaf_area_m2_;
+  LightQuantity quantity_;
   int sun_, sky_, ground_, irradiance_, zenith_, azimuth_, state_;
 };
 
-/// OUT/<stem>.weather.csv: leaf_id,name,triangles,area_m2,energy_mj,energy_sun_mj,
-/// energy_sky_mj,energy_ground_mj,mean_irradiance_w_m2.
-std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& weather);
+/// OUT/<stem>.weather.csv: leaf_id,name,triangles,area_m2, the totals over the run in
+/// quantity `q` (energy_mj, energy_sun_mj, energy_sky_mj, energy_ground_mj for
+/// shortwave; par_energy_* for PAR; photons_*_mol for PPFD) and the mean irradiance.
+std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& weather,
+                               LightQuantity q = LightQuantity::kShortwave);
 
 /// OUT/<stem>.weather.json.
 std::string weather_summary_json(const WeatherScore& score, const WeatherSeries& weather,

@@ -56,6 +56,9 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.energy_sun_j.assign(leaves, 0.0);
   out.energy_sky_j.assign(leaves, 0.0);
   out.energy_ground_j.assign(leaves, 0.0);
+  out.par_sun_j.assign(leaves, 0.0);
+  out.par_sky_j.assign(leaves, 0.0);
+  out.par_ground_j.assign(leaves, 0.0);
 
   const SkyBasis basis = sky_basis(options.sky.faces);
   out.skies.resize(steps.size());
@@ -127,11 +130,19 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     });
     for (std::size_t s = 0; s < count; ++s) {
       const WeatherStep& step = weather.steps[steps[first + s]];
+      const StepSky& sky = out.skies[first + s];
       const double dt = step.end.unix_seconds - step.start.unix_seconds;
+      const ParFactors f =
+          step_par_factors(step.dhi_w_m2, sky.sun_excitance_w_m2 * std::max(0.0, sky.sun.z), sky.sun_zenith_rad);
+      chunk.par.push_back(f);
       for (std::size_t l = 0; l < leaves; ++l) {
-        out.energy_sun_j[l] += chunk.sun_w[s * leaves + l] * dt;
-        out.energy_sky_j[l] += chunk.sky_w[s * leaves + l] * dt;
-        out.energy_ground_j[l] += chunk.ground_w[s * leaves + l] * dt;
+        const std::size_t i = s * leaves + l;
+        out.energy_sun_j[l] += chunk.sun_w[i] * dt;
+        out.energy_sky_j[l] += chunk.sky_w[i] * dt;
+        out.energy_ground_j[l] += chunk.ground_w[i] * dt;
+        out.par_sun_j[l] += chunk.sun_w[i] * f.sun * dt;
+        out.par_sky_j[l] += chunk.sky_w[i] * f.sky * dt;
+        out.par_ground_j[l] += chunk.ground_w[i] * f.ground * dt;
       }
     }
     if (sink) sink(chunk);

@@ -6,6 +6,7 @@
 /// stays O(leaves × p + (leaves + p) × chunk) however long the run (plus a few numbers
 /// per step for the summary).
 #include "skyleaf/score/score.h"
+#include "skyleaf/weather/light_quantity.h"
 #include "skyleaf/weather/weather_sky.h"
 
 #include <functional>
@@ -17,13 +18,15 @@ struct WeatherScoreOptions {
   WeatherSkyOptions sky;
   FluxOptions flux;
   std::size_t chunk_steps = 256;  ///< steps whose suns are traced together
+  LightQuantity quantity = LightQuantity::kShortwave;  ///< what the time series and totals report
 };
 
 /// Per-leaf flux of a chunk of steps, W: index [s × leaves + l] for step s of the chunk
 /// and receiving leaf l (in the order of WeatherScore::leaves).
 struct WeatherChunk {
   std::size_t first = 0, count = 0;  ///< positions in the run's step list
-  std::vector<double> sun_w, sky_w, ground_w;
+  std::vector<double> sun_w, sky_w, ground_w;  ///< shortwave
+  std::vector<ParFactors> par;                 ///< per step of the chunk: its PAR per W of each part
 };
 using WeatherChunkSink = std::function<void(const WeatherChunk&)>;
 
@@ -31,7 +34,8 @@ struct WeatherScore {
   std::vector<LeafFlux> leaves;   ///< receiving leaves: names, ids, areas (their flux fields unused)
   std::vector<int64_t> leaf_ids;  ///< the id each is reported under (leaf_output_id)
   std::vector<std::size_t> steps;  ///< indices into the weather's steps, in time order
-  std::vector<double> energy_sun_j, energy_sky_j, energy_ground_j;  ///< per leaf over the run
+  std::vector<double> energy_sun_j, energy_sky_j, energy_ground_j;  ///< per leaf over the run, shortwave
+  std::vector<double> par_sun_j, par_sky_j, par_ground_j;           ///< the same in PAR
   std::vector<StepSky> skies;       ///< per step, with its face moments dropped after use
   double worst_horizontal_error = 0.0;  ///< |Σ M·z − DHI| / DHI before scaling, worst step
   std::size_t worst_step = 0;           ///< a position in `steps`
