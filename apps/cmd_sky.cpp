@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "picture_flag.h"
 #include "sky_options.h"
+#include "weather_sky_run.h"
 
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
@@ -18,9 +19,13 @@ struct SkyArgs {
   int map_size = 512;
   std::string format;
   bool quiet = false;
+  WeatherFlags weather;
 };
 
-void run_sky(const SkyArgs& a, std::ostream& out) {
+void run_sky(const SkyArgs& a, const CLI::App& app, std::ostream& out) {
+  if (!a.weather.file.empty()) return run_weather_sky(a.weather, a.sky, a.output, a.quiet, app, out);
+  for (const char* flag : {"--skip-missing", "--interval", "--interval-label", "--quantity", "--every", "--year"})
+    if (app.count(flag) > 0) throw InputError(std::string(flag) + " goes with --weather");
   SkyConditions conditions;
   DiscretizeOptions options;
   resolve_sky_flags(a.sky, conditions, options);
@@ -46,11 +51,14 @@ void add_sky_command(CLI::App& app, Command& command) {
   auto args = std::make_shared<SkyArgs>();
   CLI::App* sub = app.add_subcommand("sky", "discretize a sky into parallel lights; write lights, summary and maps");
   add_sky_flags(*sub, args->sky);
+  add_weather_flags(*sub, args->weather);
   sub->add_option("-o,--output", args->output, "output directory")->required();
   sub->add_option("--map-size", args->map_size, "sky map width and height, pixels (default 512)");
   add_picture_format_flag(*sub, args->format, "Options");
   sub->add_flag("--quiet,-q", args->quiet, "print nothing on success");
-  sub->callback([args, &command] { command.action = [args](std::ostream& out, std::ostream&) { run_sky(*args, out); }; });
+  sub->callback([args, sub, &command] {
+    command.action = [args, sub](std::ostream& out, std::ostream&) { run_sky(*args, *sub, out); };
+  });
 }
 
 }  // namespace skyleaf::cli

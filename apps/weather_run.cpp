@@ -2,99 +2,20 @@
 
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
-#include <skyleaf/core/time_zone.h>
 #include <skyleaf/score/weather_periods.h>
-#include <skyleaf/weather/weather_year.h>
 #include <skyleaf/score/weather_output.h>
-#include <skyleaf/weather/csv_weather.h>
-#include <skyleaf/weather/epw_reader.h>
 
-#include <cctype>
 #include <filesystem>
 #include <optional>
 
 namespace skyleaf::cli {
-namespace {
-
-std::optional<UtcTime> window_flag(const std::string& text, const std::string& tz) {
-  if (text.empty()) return std::nullopt;
-  return tz.empty() ? parse_utc_time(text) : parse_zone_local_time(text, tz);
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-WeatherSeries read_weather(const WeatherFlags& wf, const SkyFlags& sky, const CLI::App& app) {
-  std::string lower = wf.file;
-  for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  const bool csv = ends_with(lower, ".csv");
-  if (!csv && !ends_with(lower, ".epw"))
-    throw InputError("--weather " + wf.file + ": expected an EnergyPlus .epw file or a .csv table (time,ghi,dni,dhi)");
-  if (!csv) {
-    for (const char* flag : {"--lat", "--lon", "--elevation", "--interval", "--interval-label"})
-      if (app.count(flag) > 0)
-        throw InputError(std::string(flag) + " does not go with an EPW --weather file: its header gives the place and "
-                         "its rows are hourly, labelled by their end");
-    EpwOptions epw;
-    epw.skip_missing = wf.skip_missing;
-    WeatherSeries w = read_epw(wf.file, epw);
-    if (wf.year) place_in_year(w, *wf.year);
-    return w;
-  }
-  if (app.count("--lat") == 0 || app.count("--lon") == 0)
-    throw InputError("--weather " + wf.file + ": a CSV weather file names no place: give --lat and --lon");
-  CsvWeatherOptions o;
-  o.site = {sky.latitude_deg, sky.longitude_deg, sky.elevation_m};
-  o.time_zone = sky.tz;
-  o.label = parse_interval_label(wf.interval_label);
-  o.interval_s = wf.interval_s;
-  o.skip_missing = wf.skip_missing;
-  WeatherSeries w = read_csv_weather(wf.file, o);
-  if (wf.year) place_in_year(w, *wf.year);
-  return w;
-}
-
-}  // namespace
-
-void add_weather_flags(CLI::App& app, WeatherFlags& f) {
-  const std::string group = "Weather";
-  app.add_option("--weather", f.file,
-                 "an EPW file, or a CSV table time,ghi,dni,dhi (any of the three): score every step (or --from/--to), "
-                 "per-leaf time series (docs/weather.md)")
-      ->group(group);
-  app.add_flag("--skip-missing", f.skip_missing,
-               "leave out weather rows with a missing irradiance (EPW 9999, CSV empty or NaN) instead of refusing the file")
-      ->group(group);
-  app.add_option("--interval", f.interval_s, "CSV weather: seconds each row covers (default: the rows' spacing)")
-      ->group(group);
-  app.add_option("--interval-label", f.interval_label,
-                 "CSV weather: a row's time is the interval's ending (default), starting or middle")
-      ->group(group);
-  app.add_option("--quantity", f.quantity,
-                 "weather: the time series and totals in shortwave W (default), par (W of PAR) or ppfd (umol s-1)")
-      ->group(group);
-  app.add_option("--year", f.year,
-                 "weather: place every row in this calendar year (a typical-year file's months come from different "
-                 "years); needs a leap year if the file has February 29")
-      ->group(group);
-  app.add_option("--every", f.every,
-                 "weather: period tables: day (daily.csv, always written), month (monthly.csv) or year (yearly.csv)")
-      ->group(group);
-}
 
 void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& wf, const SkyFlags& sky,
                        const ScoreFlags& scoring, const std::string& output, bool quiet, const CLI::App& app,
                        std::ostream& out) {
-  for (const char* flag : {"--sky", "--pressure", "--temperature", "--at", "--steps",
-                           "--time-rule", "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
-                           "--aod500", "--water", "--ozone", "--excitance", "--refine", "--tolerance",
-                           "--render", "--sun-merge"})
-    if (app.count(flag) > 0)
-      throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
-                       "and the irradiances (see docs/weather.md)");
+  refuse_flags_weather_gives(app, {"--refine", "--tolerance", "--render", "--sun-merge"});
   const WeatherSeries weather = read_weather(wf, sky, app);
-  const std::vector<std::size_t> steps = weather_window(weather, window_flag(sky.from, sky.tz), window_flag(sky.to, sky.tz));
+  const std::vector<std::size_t> steps = weather_steps(weather, sky);
   WeatherScoreOptions options;
   options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
   options.sky.faces = sky.discretize.lights;

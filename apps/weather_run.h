@@ -3,29 +3,15 @@
 /// per-leaf time series (NetCDF), per-leaf totals and a summary (docs/weather.md).
 #include "score_flags.h"
 #include "sky_options.h"
+#include "weather_input.h"
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace skyleaf::cli {
-
-struct WeatherFlags {
-  std::string file;
-  bool skip_missing = false;
-  std::optional<double> interval_s;       ///< CSV weather: each row's length
-  std::string interval_label = "ending";  ///< CSV weather: what a row's time stands for
-  std::string quantity = "shortwave";     ///< of the time series and the totals
-  std::string every = "day";              ///< period tables: day (daily.csv), month or year as well
-  std::optional<int> year;                ///< restamp every step into this year (typical-year files)
-};
-
-/// Registers --weather, --skip-missing, --interval, --interval-label, --quantity and
-/// --every on `app`.
-void add_weather_flags(CLI::App& app, WeatherFlags& flags);
 
 /// Runs the weather scoring of `plants`. An .epw file gives the place; a .csv file
 /// needs --lat and --lon (and takes --elevation). Sky flags other than the model,

@@ -6,6 +6,8 @@
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/version.h"
 
+#include "skyleaf/weather/weather_summary_json.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -157,17 +159,7 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
   j["program"] = "skyleaf";
   j["version"] = skyleaf_version();
   j["plant"] = plant_path;
-  j["weather"] = {{"file", w.source},
-                  {"station", w.station},
-                  {"latitude_deg", w.site.latitude_deg},
-                  {"longitude_deg", w.site.longitude_deg},
-                  {"elevation_m", w.site.elevation_m},
-                  {"utc_offset_hours", w.utc_offset_hours},
-                  {"skipped_missing", w.repairs.skipped_missing},
-                  {"ghi_by_closure", w.repairs.closed_ghi},
-                  {"dni_by_closure", w.repairs.closed_dni},
-                  {"dhi_by_closure", w.repairs.closed_dhi},
-                  {"split_by_erbs_1982", w.repairs.decomposed_erbs}};
+  j["weather"] = weather_file_json(w);
   const WeatherStep& first = w.steps[score.steps.front()];
   const WeatherStep& last = w.steps[score.steps.back()];
   j["window"] = {{"steps", score.steps.size()},

@@ -1,1 +1,1 @@
-skyleaf_layer(weather PUBLIC skyleaf_sky)
+skyleaf_layer(weather PUBLIC skyleaf_sky nlohmann_json::nlohmann_json)
