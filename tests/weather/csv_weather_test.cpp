@@ -3,6 +3,7 @@
 // kind of bad row is refused with its line.
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/math.h"
+#include "skyleaf/sky/clear_sky.h"
 #include "skyleaf/weather/csv_weather.h"
 #include "skyleaf/weather/epw_reader.h"
 
@@ -107,6 +108,41 @@ TEST(CsvWeather, ClosureAndErbsFillWhatIsLeftOutAndAreCounted) {
     }
     if (columns == "ghi") EXPECT_EQ(r.decomposed_erbs, kCount);
   }
+}
+
+TEST(CsvWeather, DirintSplitsGhiWithItsNeighbours) {
+  // GHI alone split by DIRINT: closure on every row, each row's split that of
+  // dirint_decomposition with the kt' of the rows before and after (checked against
+  // pvlib in decomposition_test.cpp), the counts in the repairs; how far each model is
+  // from the file's own DNI over the week is printed.
+  const WeatherSeries epw = read_epw(kChicago);
+  CsvWeatherOptions o = chicago();
+  o.decomposition = DecompositionModel::kDirint;
+  const WeatherSeries w = parse_csv_weather(week_csv(epw, "ghi"), "w.csv", o);
+  const WeatherSeries erbs = parse_csv_weather(week_csv(epw, "ghi"), "w.csv", chicago());
+  ASSERT_EQ(w.steps.size(), kCount);
+  EXPECT_EQ(w.repairs.decomposed_dirint, kCount);
+  EXPECT_EQ(w.repairs.decomposed_erbs, 0u);
+  const double pressure = pressure_at_elevation_pa(w.site.elevation_m);
+  const auto input = [&](std::size_t i) {
+    const WeatherStep& s = w.steps[i];
+    return DirintStep{s.ghi_w_m2, solar_position(w.site, s.sun_at()).zenith_rad, day_of_year(s.sun_at()), pressure,
+                      std::nullopt};
+  };
+  double dirint_error = 0.0, erbs_error = 0.0;
+  for (std::size_t i = 1; i + 1 < kCount; ++i) {
+    const WeatherStep& s = w.steps[i];
+    const double cos_z = std::cos(input(i).zenith_rad);
+    EXPECT_NEAR(s.dhi_w_m2 + s.dni_w_m2 * std::max(0.0, cos_z), s.ghi_w_m2, 1e-9 * (1.0 + s.ghi_w_m2)) << i;
+    const Decomposition d = dirint_decomposition(input(i), dirint_kt_prime(input(i - 1)), dirint_kt_prime(input(i + 1)),
+                                                 extraterrestrial_irradiance_w_m2(day_of_year(s.sun_at())));
+    EXPECT_DOUBLE_EQ(s.dni_w_m2, d.dni_w_m2) << i;
+    dirint_error += std::abs(s.dni_w_m2 - epw.steps[kFirst + i].dni_w_m2);
+    erbs_error += std::abs(erbs.steps[i].dni_w_m2 - epw.steps[kFirst + i].dni_w_m2);
+  }
+  std::printf("a June week at Chicago, |DNI - file DNI| summed: DIRINT %.0f, Erbs %.0f W m-2 h\n", dirint_error, erbs_error);
+  EXPECT_EQ(parse_decomposition_model("erbs"), DecompositionModel::kErbs);
+  EXPECT_THROW(parse_decomposition_model("disc"), InputError);
 }
 
 TEST(CsvWeather, BadRowsNameTheLine) {

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 using namespace skyleaf;
 
@@ -39,4 +41,56 @@ TEST(Decomposition, ErbsAgreesWithPvlib) {
   // Only grid points whose GHI is more than the split can put in a beam below E0 (low
   // suns with a large GHI, 140 of 660, none of them a real sky) are held.
   EXPECT_EQ(capped, 140);
+}
+
+TEST(Decomposition, DirintAgreesWithPvlib) {
+  // Four contiguous runs of 120 Chicago hours (scripts/make_dirint_reference.py): each
+  // hour's Δkt' from its neighbours in the run, with the file's dew point and without.
+  const auto rows = read_csv_file(test::test_data("dirint_reference.csv"), false);
+  ASSERT_EQ(rows.size(), 481u);
+  std::vector<DirintStep> steps;
+  std::vector<int> run;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& c = rows[i].cells;
+    DirintStep s;
+    s.ghi_w_m2 = std::stod(c[1].text);
+    s.zenith_rad = deg_to_rad(std::stod(c[2].text));
+    s.day_of_year = std::stoi(c[3].text);
+    s.pressure_pa = std::stod(c[4].text);
+    s.dew_point_c = std::stod(c[5].text);
+    steps.push_back(s);
+    run.push_back(std::stoi(c[0].text));
+  }
+  int compared = 0, beams = 0, held = 0;
+  for (int with_dew = 0; with_dew < 2; ++with_dew)
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      DirintStep s = steps[i];
+      if (!with_dew) s.dew_point_c.reset();
+      const auto kt = [&](std::size_t j) { return run[j] == run[i] ? dirint_kt_prime(steps[j]) : std::nullopt; };
+      const std::optional<double> before = i > 0 ? kt(i - 1) : std::nullopt;
+      const std::optional<double> after = i + 1 < steps.size() ? kt(i + 1) : std::nullopt;
+      const Decomposition d = dirint_decomposition(s, before, after, 1412.0);
+      const std::string cell = rows[i + 1].cells[with_dew ? 6 : 7].text;
+      // pvlib gives NaN with the sun down, and where an hour has no neighbour up.
+      if (cell == "nan") {
+        EXPECT_EQ(d.dni_w_m2, 0.0) << "row " << i + 2;
+        continue;
+      }
+      const double pvlib_dni = std::stod(cell), cos_z = std::cos(s.zenith_rad);
+      EXPECT_NEAR(d.dhi_w_m2 + d.dni_w_m2 * cos_z, s.ghi_w_m2, 1e-9 * (1.0 + s.ghi_w_m2));
+      EXPECT_GE(d.dhi_w_m2, 0.0);
+      if (pvlib_dni * cos_z > s.ghi_w_m2) {
+        // More beam than GHI holds (low suns): all of GHI direct.
+        EXPECT_NEAR(d.dni_w_m2 * cos_z, s.ghi_w_m2, 1e-9 * s.ghi_w_m2) << "row " << i + 2;
+        ++held;
+        continue;
+      }
+      EXPECT_NEAR(d.dni_w_m2, pvlib_dni, 1e-8 * (1.0 + pvlib_dni)) << "row " << i + 2 << (with_dew ? " dew" : "");
+      ++compared;
+      beams += pvlib_dni > 1.0;
+    }
+  std::printf("DIRINT against pvlib: %d hours compared (%d with a beam), %d held at GHI\n", compared, beams, held);
+  EXPECT_GT(compared, 400);
+  EXPECT_GT(beams, 150);
+  EXPECT_EQ(parse_decomposition_model("dirint"), DecompositionModel::kDirint);
 }

@@ -51,6 +51,7 @@ WeatherSeries parse_csv_weather(const std::string& text, const std::string& name
     fail(name, header_line, "expected 'ghi', or two of 'ghi', 'dni', 'dhi' (DNI or DHI alone cannot be split)");
   if (records.size() < 2) fail(name, header_line, "no data rows");
 
+  const bool has_dew = column.count("dew_point_c") > 0;
   WeatherSeries w;
   w.source = name;
   w.station = name;
@@ -77,6 +78,14 @@ WeatherSeries parse_csv_weather(const std::string& text, const std::string& name
   double interval = o.interval_s.value_or(times.size() > 1 ? times[1].unix_seconds - times[0].unix_seconds : 3600.0);
   if (!(interval > 0.0) || interval > 31.0 * 86400.0)
     fail(name, records[1].line, "rows " + number_text(interval) + " s apart: expected a positive interval of at most 31 days");
+  // Rows whose GHI alone DIRINT splits once all rows are read (it needs their neighbours).
+  struct Pending {
+    std::size_t step;
+    DirintStep input;
+    double extraterrestrial_w_m2;
+  };
+  std::vector<Pending> pending;
+  const double pressure_pa = pressure_at_elevation_pa(o.site.elevation_m);
   const double begin_offset = o.label == IntervalLabel::kEnding ? -interval : o.label == IntervalLabel::kMiddle ? -0.5 * interval : 0.0;
 
   for (std::size_t r = 1; r < records.size(); ++r) {
@@ -138,6 +147,18 @@ WeatherSeries parse_csv_weather(const std::string& text, const std::string& name
       s.dni_w_m2 = *dni, s.dhi_w_m2 = *dhi;
       s.ghi_w_m2 = *dhi + *dni * std::max(0.0, cos_z);
       ++w.repairs.closed_ghi;
+    } else if (o.decomposition == DecompositionModel::kDirint) {
+      s.ghi_w_m2 = *ghi, s.dni_w_m2 = 0.0, s.dhi_w_m2 = *ghi;  // split below
+      DirintStep in{*ghi, mid.zenith_rad, day_of_year(s.sun_at()), pressure_pa, std::nullopt};
+      if (has_dew) {
+        const std::string& cell = rec.cells[column["dew_point_c"]].text;
+        double dew = 0.0;
+        if (!cell.empty() && (!parse_double(cell, dew) || !(dew > -100.0 && dew < 60.0)))
+          fail(name, line, "dew_point_c: expected a temperature in (-100, 60) degrees C or nothing, got '" + cell + "'");
+        if (!cell.empty()) in.dew_point_c = dew;
+      }
+      pending.push_back({w.steps.size(), in, extraterrestrial});
+      ++w.repairs.decomposed_dirint;
     } else {
       const Decomposition d = erbs_decomposition(*ghi, mid.zenith_rad, extraterrestrial);
       s.ghi_w_m2 = *ghi, s.dni_w_m2 = d.dni_w_m2, s.dhi_w_m2 = d.dhi_w_m2;
@@ -150,6 +171,24 @@ WeatherSeries parse_csv_weather(const std::string& text, const std::string& name
     if (s.dhi_w_m2 > s.ghi_w_m2 + 1e-9)
       fail(name, line, "DHI " + number_text(s.dhi_w_m2) + " exceeds GHI " + number_text(s.ghi_w_m2) + " W m-2");
     w.steps.push_back(s);
+  }
+  // DIRINT's Δkt' from the kt' of the steps just before and after, where they are the
+  // next interval in time (a skipped row or a gap leaves that side out).
+  std::vector<std::optional<double>> kt_prime(pending.empty() ? 0 : w.steps.size());
+  for (std::size_t i = 0; i < kt_prime.size(); ++i) {
+    const WeatherStep& s = w.steps[i];
+    const double zenith = solar_position(w.site, s.sun_at()).zenith_rad;
+    kt_prime[i] = dirint_kt_prime({s.ghi_w_m2, zenith, day_of_year(s.sun_at()), pressure_pa, std::nullopt});
+  }
+  for (const Pending& p : pending) {
+    const std::size_t i = p.step;
+    const bool joined_before = i > 0 && std::abs(w.steps[i - 1].end.unix_seconds - w.steps[i].start.unix_seconds) < 1e-6;
+    const bool joined_after =
+        i + 1 < w.steps.size() && std::abs(w.steps[i].end.unix_seconds - w.steps[i + 1].start.unix_seconds) < 1e-6;
+    const Decomposition d = dirint_decomposition(p.input, joined_before ? kt_prime[i - 1] : std::nullopt,
+                                                 joined_after ? kt_prime[i + 1] : std::nullopt, p.extraterrestrial_w_m2);
+    w.steps[i].dni_w_m2 = d.dni_w_m2;
+    w.steps[i].dhi_w_m2 = d.dhi_w_m2;
   }
   return w;
 }

@@ -3,8 +3,9 @@
 /// or local times in an IANA zone) and any of `ghi`, `dni`, `dhi` (W m⁻², means over
 /// each row's interval). Two of the three give the third by closure (GHI = DHI + DNI
 /// cos z, with the sun at the middle of the interval); GHI alone is split by Erbs et
-/// al. (1982) (decomposition.h). Every repair is counted in WeatherRepairs, and each
+/// al. (1982) or DIRINT (decomposition.h). Every repair is counted in WeatherRepairs, and each
 /// row's source is kept: nothing is changed silently.
+#include "skyleaf/weather/decomposition.h"
 #include "skyleaf/weather/weather_series.h"
 
 #include <optional>
@@ -22,6 +23,10 @@ struct CsvWeatherOptions {
   IntervalLabel label = IntervalLabel::kEnding;
   std::optional<double> interval_s;  ///< each row's length; default the spacing of the first two rows
   bool skip_missing = false;         ///< drop rows with an empty or NaN irradiance, counted
+  /// How GHI alone is split: Erbs et al. (1982) row by row, or DIRINT (Perez et al.
+  /// 1992), which also looks at the rows before and after and at a `dew_point_c`
+  /// column where the table has one.
+  DecompositionModel decomposition = DecompositionModel::kErbs;
 };
 
 /// Parses CSV weather text; `name` is used in messages. InputError "<name>:<line>: …"

@@ -36,6 +36,7 @@ struct WeatherRepairs {
   std::size_t first_skipped_line = 0;
   std::size_t closed_ghi = 0, closed_dni = 0, closed_dhi = 0;  ///< steps whose value came by closure
   std::size_t decomposed_erbs = 0;  ///< steps whose DNI and DHI were split from GHI (Erbs et al. 1982)
+  std::size_t decomposed_dirint = 0;  ///< … by DIRINT (Perez et al. 1992)
 };
 
 struct WeatherSeries {

@@ -13,7 +13,8 @@ nlohmann::json weather_file_json(const WeatherSeries& w) {
           {"ghi_by_closure", w.repairs.closed_ghi},
           {"dni_by_closure", w.repairs.closed_dni},
           {"dhi_by_closure", w.repairs.closed_dhi},
-          {"split_by_erbs_1982", w.repairs.decomposed_erbs}};
+          {"split_by_erbs_1982", w.repairs.decomposed_erbs},
+          {"split_by_dirint_1992", w.repairs.decomposed_dirint}};
 }
 
 }  // namespace skyleaf
