@@ -3,12 +3,7 @@
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
 #include <skyleaf/core/time_zone.h>
-#include <skyleaf/score/weather_daily.h>
-#include <skyleaf/score/weather_output.h>
-#include <skyleaf/weather/csv_weather.h>
-#include <skyleaf/weather/epw_reader.h>
 
-#include <cctype>
 #include <filesystem>
 #include <optional>
 
@@ -20,34 +15,27 @@ std::optional<UtcTime> window_flag(const std::string& text, const std::string& t
   return tz.empty() ? parse_utc_time(text) : parse_zone_local_time(text, tz);
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-WeatherSeries read_weather(const WeatherFlags& wf, const SkyFlags& sky, const CLI::App& app) {
-  std::string lower = wf.file;
-  for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  const bool csv = ends_with(lower, ".csv");
-  if (!csv && !ends_with(lower, ".epw"))
-    throw InputError("--weather " + wf.file + ": expected an EnergyPlus .epw file or a .csv table (time,ghi,dni,dhi)");
-  if (!csv) {
+WeatherFileRequest weather_file_request(const WeatherFlags& wf, const SkyFlags& sky, const CLI::App& app) {
+  WeatherFileRequest r;
+  r.path = wf.file;
+  r.csv = is_csv_weather_path(wf.file);
+  if (!r.csv) {
     for (const char* flag : {"--lat", "--lon", "--elevation", "--interval", "--interval-label"})
       if (app.count(flag) > 0)
         throw InputError(std::string(flag) + " does not go with an EPW --weather file: its header gives the place and "
                          "its rows are hourly, labelled by their end");
-    EpwOptions epw;
-    epw.skip_missing = wf.skip_missing;
-    return read_epw(wf.file, epw);
+    r.epw_options.skip_missing = wf.skip_missing;
+    return r;
   }
   if (app.count("--lat") == 0 || app.count("--lon") == 0)
     throw InputError("--weather " + wf.file + ": a CSV weather file names no place: give --lat and --lon");
-  CsvWeatherOptions o;
+  CsvWeatherOptions& o = r.csv_options;
   o.site = {sky.latitude_deg, sky.longitude_deg, sky.elevation_m};
   o.time_zone = sky.tz;
   o.label = parse_interval_label(wf.interval_label);
   o.interval_s = wf.interval_s;
   o.skip_missing = wf.skip_missing;
-  return read_csv_weather(wf.file, o);
+  return r;
 }
 
 }  // namespace
@@ -68,9 +56,8 @@ void add_weather_flags(CLI::App& app, WeatherFlags& f) {
       ->group(group);
 }
 
-void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& wf, const SkyFlags& sky,
-                       const ScoreFlags& scoring, const std::string& output, bool quiet, const CLI::App& app,
-                       std::ostream& out) {
+WeatherRequest resolve_weather_flags(const WeatherFlags& wf, const SkyFlags& sky, const ScoreOptions& scoring,
+                                     const CLI::App& app) {
   for (const char* flag : {"--sky", "--pressure", "--temperature", "--at", "--steps",
                            "--time-rule", "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
                            "--aod500", "--water", "--ozone", "--excitance", "--ground", "--refine", "--tolerance",
@@ -78,15 +65,25 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
     if (app.count(flag) > 0)
       throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
                        "and the irradiances (see docs/weather.md)");
-  const WeatherSeries weather = read_weather(wf, sky, app);
-  const std::vector<std::size_t> steps = weather_window(weather, window_flag(sky.from, sky.tz), window_flag(sky.to, sky.tz));
-  WeatherScoreOptions options;
-  options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
-  options.sky.faces = sky.discretize.lights;
-  options.sky.albedo = sky.discretize.albedo;
+  WeatherRequest r;
+  r.file = weather_file_request(wf, sky, app);
+  r.from = window_flag(sky.from, sky.tz);
+  r.to = window_flag(sky.to, sky.tz);
+  r.options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
+  r.options.sky.faces = sky.discretize.lights;
+  r.options.sky.albedo = sky.discretize.albedo;
+  r.options.flux = scoring.flux;
+  sky_basis(r.options.sky.faces);  // validates p before any work
+  return r;
+}
+
+void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& wf, const SkyFlags& sky,
+                       const ScoreFlags& scoring, const std::string& output, bool quiet, const CLI::App& app,
+                       std::ostream& out) {
   const ScoreOptions score_options = resolve_score_flags(scoring);
-  options.flux = score_options.flux;
-  sky_basis(options.sky.faces);  // validates p before any work
+  const WeatherRequest request = resolve_weather_flags(wf, sky, score_options, app);
+  const WeatherSeries weather = read_weather_file(request.file);
+  const std::vector<std::size_t> steps = weather_window(weather, request.from, request.to);
   check_output_directory(output);
   make_directories(output);
   for (const std::string& plant : plants) {
@@ -94,26 +91,14 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
     const std::vector<uint8_t> receiver = select_receivers(prepared.mesh, score_options.receivers);
     build_scene(prepared);
     const std::string stem = std::filesystem::path(plant).stem().string();
-    const auto path = [&](const std::string& suffix) { return (std::filesystem::path(output) / (stem + suffix)).string(); };
-    const std::vector<LeafFlux> leaves = receiving_leaves(prepared.mesh, receiver);
-    std::vector<int64_t> ids;
-    for (const LeafFlux& l : leaves) ids.push_back(leaf_output_id(prepared.mesh, l.leaf));
-    WeatherSeriesWriter series(path(".timeseries.nc"), weather, steps, leaves, ids, options);
-    WeatherDays days(weather, steps, leaves.size());
-    const WeatherScore score = score_weather(prepared, receiver, weather, steps, options, [&](const WeatherChunk& c) {
-      series.write(c);
-      days.add(c);
-    });
-    series.commit(score);
-    write_text_atomically(path(".daily.csv"), days.csv(score));
-    write_text_atomically(path(".weather.csv"), weather_leaves_csv(score, weather));
-    write_text_atomically(path(".weather.json"), weather_summary_json(score, weather, options, plant));
+    const WeatherJobResult job =
+        run_weather_job(prepared, receiver, weather, steps, request.options, plant, output, stem);
     if (quiet) continue;
     out << "skyleaf score: " << plant << " over " << steps.size() << " steps of " << weather.source << " ("
-        << options.sky.model.name() << ", p = " << options.sky.faces << "): " << score.rays << " rays; worst step's "
-        << "horizontal error " << score.worst_horizontal_error << "\n"
-        << "  wrote " << series.path() << "\n  wrote " << path(".weather.csv") << "\n  wrote " << path(".daily.csv")
-        << "\n  wrote " << path(".weather.json") << "\n";
+        << request.options.sky.model.name() << ", p = " << request.options.sky.faces << "): " << job.score.rays
+        << " rays; worst step's horizontal error " << job.score.worst_horizontal_error << "\n"
+        << "  wrote " << job.timeseries << "\n  wrote " << job.leaves_csv << "\n  wrote " << job.daily_csv
+        << "\n  wrote " << job.summary_json << "\n";
   }
 }
 

@@ -4,6 +4,8 @@
 #include "score_flags.h"
 #include "sky_options.h"
 
+#include <skyleaf/score/weather_job.h>
+
 #include <CLI/CLI.hpp>
 
 #include <optional>
@@ -22,6 +24,13 @@ struct WeatherFlags {
 
 /// Registers --weather, --skip-missing, --interval and --interval-label on `app`.
 void add_weather_flags(CLI::App& app, WeatherFlags& flags);
+
+/// The weather score the flags ask for: the file and how to read it, the window, the
+/// sky and flux options. InputError for a sky flag the weather replaces (--at, --sky,
+/// --steps, …), EPW with --lat/--lon/--interval, CSV without --lat/--lon, a bad p.
+/// `app` tells which flags were given.
+WeatherRequest resolve_weather_flags(const WeatherFlags& weather, const SkyFlags& sky, const ScoreOptions& scoring,
+                                     const CLI::App& app);
 
 /// Runs the weather scoring of `plants`. An .epw file gives the place; a .csv file
 /// needs --lat and --lon (and takes --elevation). Sky flags other than the model,
