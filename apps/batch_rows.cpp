@@ -3,6 +3,7 @@
 #include "picture_flag.h"
 #include "score_flags.h"
 #include "sky_options.h"
+#include "weather_run.h"
 
 #include <skyleaf/core/error.h>
 #include <skyleaf/report/plant_render.h>
@@ -18,6 +19,7 @@ struct RowFlags {
   std::string sky_dir;
   SkyFlags sky;
   ScoreFlags scoring;
+  WeatherFlags weather;
   bool render = false;
   std::string view = "az=135,el=30";
   std::string format;
@@ -30,6 +32,7 @@ void add_row_flags(CLI::App& app, RowFlags& f) {
   app.add_option("--sky", f.sky_dir, "a directory written by 'skyleaf sky'");
   add_sky_flags(app, f.sky);
   add_score_flags(app, f.scoring);
+  add_weather_flags(app, f.weather);
   // A row's picture has one place, OUT/rows/<id>/<stem>.<format>: `render` is yes or no.
   app.add_flag("--render", f.render, "also write the false-colour picture");
   app.add_option("--view", f.view, "az=DEG,el=DEG, or top, north, south, east, west");
@@ -45,6 +48,7 @@ std::vector<std::string> batch_columns() {
   std::vector<std::string> columns;
   for (const CLI::Option* o : app.get_options())
     for (const std::string& name : o->get_lnames()) columns.push_back(name);
+  columns.push_back("part-of");  // the batch's own, like id (jobs_file.h: part_groups)
   return columns;
 }
 
@@ -63,9 +67,10 @@ BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
   for (std::size_t c = 0; c < jobs.columns.size(); ++c) {
     const std::string& name = jobs.columns[c].text;
     const std::string& cell = r.cells[c].text;
-    if (name == "plant" || name == "id" || cell.empty()) continue;
+    if (name == "plant" || name == "id" || name == "part-of" || cell.empty()) continue;
     // "--name=value" keeps a negative number a value, and lets a flag say true/false.
-    args.push_back("--" + name + "=" + (name == "sky" ? jobs.resolve_path(cell) : cell));
+    const bool path = name == "sky" || name == "weather";
+    args.push_back("--" + name + "=" + (path ? jobs.resolve_path(cell) : cell));
   }
   try {
     CLI::App app;
@@ -74,7 +79,10 @@ BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
     std::reverse(args.begin(), args.end());
     app.parse(args);
     row.options = resolve_score_flags(f.scoring);
-    row.sky = sky_request_from_flags(f.sky_dir, f.sky, app);
+    row.part_of = jobs.cell(r, "part-of");
+    if (!f.weather.file.empty()) row.weather = resolve_weather_flags(f.weather, f.sky, row.options, app);
+    else refuse_weather_only_flags(app);
+    if (!row.weather) row.sky = sky_request_from_flags(f.sky_dir, f.sky, app);
     const PlantView view = parse_plant_view(f.view);  // checked with or without a picture, as in score
     row.render_format = choose_picture_format(f.format, "");
     if (f.render) row.render = view;

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
 
 namespace skyleaf::cli {
@@ -58,9 +59,13 @@ void run_batch_command(const BatchArgs& a, std::ostream& err) {
   const Shard shard = parse_shard(a.shard);
   const JobsFile jobs = read_jobs_file(a.jobs);
   require_known_columns(jobs, batch_columns());
+  const std::map<std::string, std::size_t> parts = part_groups(jobs);  // over the whole file, in every shard
   std::vector<BatchRow> rows;
   for (std::size_t i = 0; i < jobs.rows.size(); ++i)
-    if (in_shard(shard, i)) rows.push_back(resolve_batch_row(jobs, jobs.rows[i]));
+    if (in_shard(shard, i)) {
+      rows.push_back(resolve_batch_row(jobs, jobs.rows[i]));
+      if (!rows.back().part_of.empty()) rows.back().parts = parts.at(rows.back().part_of);
+    }
 
   BatchOptions options;
   options.out_dir = a.output;

@@ -92,8 +92,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     run_weather_score(a.plants, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
     return;
   }
-  for (const char* flag : {"--skip-missing", "--interval", "--interval-label"})
-    if (app.count(flag) > 0) throw InputError(std::string(flag) + " goes with --weather");
+  refuse_weather_only_flags(app);
   const ScoreOptions options = resolve_score_flags(a.scoring);
   if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);

@@ -15,19 +15,26 @@ std::optional<UtcTime> window_flag(const std::string& text, const std::string& t
   return tz.empty() ? parse_utc_time(text) : parse_zone_local_time(text, tz);
 }
 
+// Whether `flag` was given; false for a flag `app` does not have (a batch row has no
+// --tolerance or --refine, which the weather refuses on the command line).
+bool given(const CLI::App& app, const std::string& flag) {
+  const CLI::Option* o = app.get_option_no_throw(flag);
+  return o != nullptr && o->count() > 0;
+}
+
 WeatherFileRequest weather_file_request(const WeatherFlags& wf, const SkyFlags& sky, const CLI::App& app) {
   WeatherFileRequest r;
   r.path = wf.file;
   r.csv = is_csv_weather_path(wf.file);
   if (!r.csv) {
     for (const char* flag : {"--lat", "--lon", "--elevation", "--interval", "--interval-label"})
-      if (app.count(flag) > 0)
+      if (given(app, flag))
         throw InputError(std::string(flag) + " does not go with an EPW --weather file: its header gives the place and "
                          "its rows are hourly, labelled by their end");
     r.epw_options.skip_missing = wf.skip_missing;
     return r;
   }
-  if (app.count("--lat") == 0 || app.count("--lon") == 0)
+  if (!given(app, "--lat") || !given(app, "--lon"))
     throw InputError("--weather " + wf.file + ": a CSV weather file names no place: give --lat and --lon");
   CsvWeatherOptions& o = r.csv_options;
   o.site = {sky.latitude_deg, sky.longitude_deg, sky.elevation_m};
@@ -62,19 +69,24 @@ WeatherRequest resolve_weather_flags(const WeatherFlags& wf, const SkyFlags& sky
                            "--time-rule", "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
                            "--aod500", "--water", "--ozone", "--excitance", "--ground", "--refine", "--tolerance",
                            "--render", "--sun-merge"})
-    if (app.count(flag) > 0)
+    if (given(app, flag))
       throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
                        "and the irradiances (see docs/weather.md)");
   WeatherRequest r;
   r.file = weather_file_request(wf, sky, app);
   r.from = window_flag(sky.from, sky.tz);
   r.to = window_flag(sky.to, sky.tz);
-  r.options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
+  r.options.sky.model = given(app, "--model") ? parse_sky_model(sky.model) : parse_sky_model("perez");
   r.options.sky.faces = sky.discretize.lights;
   r.options.sky.albedo = sky.discretize.albedo;
   r.options.flux = scoring.flux;
   sky_basis(r.options.sky.faces);  // validates p before any work
   return r;
+}
+
+void refuse_weather_only_flags(const CLI::App& app) {
+  for (const char* flag : {"--skip-missing", "--interval", "--interval-label"})
+    if (given(app, flag)) throw InputError(std::string(flag) + " goes with --weather");
 }
 
 void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& wf, const SkyFlags& sky,

@@ -32,6 +32,9 @@ void add_weather_flags(CLI::App& app, WeatherFlags& flags);
 WeatherRequest resolve_weather_flags(const WeatherFlags& weather, const SkyFlags& sky, const ScoreOptions& scoring,
                                      const CLI::App& app);
 
+/// InputError for --skip-missing, --interval or --interval-label given without --weather.
+void refuse_weather_only_flags(const CLI::App& app);
+
 /// Runs the weather scoring of `plants`. An .epw file gives the place; a .csv file
 /// needs --lat and --lon (and takes --elevation). Sky flags other than the model,
 /// lights, albedo and --from/--to/--tz are refused (the weather gives the sky).

@@ -4,7 +4,9 @@
 #include "skyleaf/batch/batch_manifest.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/batch/merge_tables.h"
+#include "skyleaf/batch/shared_cache.h"
 #include "skyleaf/score/score_output.h"
+#include "skyleaf/score/weather_job.h"
 
 #include <nlohmann/json.hpp>
 
@@ -88,43 +90,14 @@ RowSources row_sources(const BatchRow& row, DigestCache& digests) {
       if (fs::is_regular_file(p)) s.inputs.push_back({std::string("sky ") + name, p, digests(p)});
     }
   }
+  if (row.weather) {
+    const std::string& w = row.weather->file.path;
+    if (!fs::is_regular_file(w)) throw InputError("weather file '" + w + "' does not exist");
+    s.inputs.push_back({"weather", w, digests(w)});
+  }
   s.parameters_json = row_parameters_json(row);
   return s;
 }
-
-// The skies of a run, each computed (or read) once and dropped after its last row.
-class SkyCache {
- public:
-  void count_use(const SkyRequest& r) { ++uses_[sky_request_key(r)]; }
-  // The sky, or the reason it could not be made (InputError: a bad sky fails its rows).
-  const SkySource* get(const SkyRequest& r, std::string& error) {
-    Entry& e = skies_[sky_request_key(r)];
-    if (!e.sky && e.error.empty()) {
-      try {
-        ++loaded_;
-        e.sky = std::make_unique<SkySource>(load_sky(r));
-      } catch (const InputError& x) {
-        e.error = x.what();
-      }
-    }
-    error = e.error;
-    return e.sky.get();
-  }
-  void release(const SkyRequest& r) {
-    const std::string key = sky_request_key(r);
-    if (--uses_[key] == 0) skies_.erase(key);
-  }
-  std::size_t loaded() const { return loaded_; }
-
- private:
-  struct Entry {
-    std::unique_ptr<SkySource> sky;
-    std::string error;
-  };
-  std::map<std::string, std::size_t> uses_;
-  std::map<std::string, Entry> skies_;
-  std::size_t loaded_ = 0;
-};
 
 // Rows sharing one plant file read with the same frame options share its scene.
 std::string plant_key(const BatchRow& row) {
@@ -161,6 +134,8 @@ class Runner {
       o.row = row.row;
       o.id = row.id;
       o.plant = row.plant;
+      o.part_of = row.part_of;
+      o.parts = row.parts;
       if (!row.error.empty()) {
         fail(i, row.error);
         continue;
@@ -192,13 +167,15 @@ class Runner {
       const std::string key = plant_key(rows_[i]);
       if (!by_plant.count(key)) plant_order.push_back(key);
       by_plant[key].push_back(i);
-      skies_.count_use(rows_[i].sky);
+      if (rows_[i].weather) weathers_.count_use(weather_file_key(rows_[i].weather->file));
+      else skies_.count_use(sky_request_key(rows_[i].sky));
     }
     for (const std::string& key : plant_order) score_plant_rows(by_plant[key]);
 
     write_tables();
     report_.skipped = progress_.rows_skipped;
-    report_.skies_loaded = skies_.loaded();
+    report_.skies_loaded = skies_.made();
+    report_.weather_files_read = weathers_.made();
     report_.seconds = seconds_since(t0);
     report_.rays = progress_.rays;
     write_text_atomically((fs::path(options_.out_dir) / "batch.json").string(), batch_json(report_, options_));
@@ -239,9 +216,12 @@ class Runner {
       error = "out of memory loading '" + first.plant + "'";
     }
     for (std::size_t i : rows) {
-      if (error.empty()) score_row(i, plant);
-      else fail(i, error);
-      skies_.release(rows_[i].sky);
+      const BatchRow& row = rows_[i];
+      if (!error.empty()) fail(i, error);
+      else if (row.weather) score_weather_row(i, plant);
+      else score_row(i, plant);
+      if (row.weather) weathers_.release(weather_file_key(row.weather->file));
+      else skies_.release(sky_request_key(row.sky));
       ++progress_.rows_finished_of_to_score;
       notify();
     }
@@ -250,7 +230,7 @@ class Runner {
   void score_row(std::size_t i, const PreparedPlant& plant) {
     const BatchRow& row = rows_[i];
     std::string error;
-    const SkySource* sky = skies_.get(row.sky, error);
+    const SkySource* sky = skies_.get(sky_request_key(row.sky), [&] { return load_sky(row.sky); }, error);
     if (!sky) return fail(i, error);
     PlantScore score;
     try {
@@ -272,6 +252,46 @@ class Runner {
       return fail(i, "out of memory scoring '" + row.plant + "'");
     }
     write_row(i, score, *sky);
+    report_.rows[i].status = RowStatus::kDone;
+    ++report_.done;
+    ++progress_.rows_done;
+  }
+
+  // A weather row: the file read once for every row that names it (with the same
+  // reading options), the job writing straight into the row's folder as it goes. An
+  // output that cannot be written (IoError) stops the run, as for other rows.
+  void score_weather_row(std::size_t i, const PreparedPlant& plant) {
+    const BatchRow& row = rows_[i];
+    const WeatherRequest& request = *row.weather;
+    std::string error;
+    const WeatherSeries* weather =
+        weathers_.get(weather_file_key(request.file), [&] { return read_weather_file(request.file); }, error);
+    if (!weather) return fail(i, error);
+    remove_manifest_entry(options_.out_dir, row.id);
+    const std::string dir = row_directory(options_.out_dir, row.id);
+    clear_row_directory(dir);
+    WeatherJobResult job;
+    try {
+      const std::vector<std::size_t> steps = weather_window(*weather, request.from, request.to);
+      const std::vector<uint8_t> receiver = select_receivers(plant.mesh, row.options.receivers);
+      make_directories(dir);
+      const auto t0 = Clock::now();
+      job = run_weather_job(plant, receiver, *weather, steps, request.options, row.plant, dir,
+                            fs::path(row.plant).stem().string());
+      progress_.trace_seconds += seconds_since(t0);
+    } catch (const InputError& e) {
+      return fail(i, e.what());
+    } catch (const std::bad_alloc&) {
+      return fail(i, "out of memory scoring '" + row.plant + "' over " + request.file.path);
+    }
+    progress_.rays += job.score.rays;
+    ManifestEntry entry;
+    entry.row = row.row;
+    entry.id = row.id;
+    entry.made_from = sources_.at(i);
+    for (const std::string& path : job.files())
+      entry.outputs.push_back({fs::path(path).filename().string(), digest_file(path)});
+    write_manifest_entry(options_.out_dir, entry);
     report_.rows[i].status = RowStatus::kDone;
     ++report_.done;
     ++progress_.rows_done;
@@ -304,7 +324,8 @@ class Runner {
     std::string leaves = batch_leaves_header();
     for (std::size_t i = 0; i < rows_.size(); ++i) {
       const RowOutcome& o = report_.rows[i];
-      if (o.status == RowStatus::kFailed) continue;
+      // A weather row has no leaves table: its tables are in its folder (docs/batch.md).
+      if (o.status == RowStatus::kFailed || rows_[i].weather) continue;
       const std::string stem = fs::path(rows_[i].plant).stem().string();
       leaves += batch_leaves_lines(o.row, o.id, (fs::path(row_directory(options_.out_dir, o.id)) / (stem + ".leaves.csv")).string());
     }
@@ -320,7 +341,8 @@ class Runner {
   BatchProgress progress_;
   Clock::time_point start_ = Clock::now();
   DigestCache digests_;
-  SkyCache skies_;
+  SharedCache<SkySource> skies_;
+  SharedCache<WeatherSeries> weathers_;
   std::map<std::size_t, std::string> sources_;  // row index → made_from_json
 };
 
@@ -338,7 +360,9 @@ const char* row_status_name(RowStatus s) {
 std::string row_parameters_json(const BatchRow& row) {
   const ScoreOptions& o = row.options;
   nlohmann::ordered_json j;
-  j["sky"] = sky_request_key(row.sky);
+  // A weather row's sky is the weather's: its request replaces the sky's.
+  if (row.weather) j["weather"] = nlohmann::json::parse(weather_request_json(*row.weather));
+  else j["sky"] = sky_request_key(row.sky);
   j["scoring"] = {{"samples", o.flux.samples},
                   {"sides", o.flux.sides == Sides::kTwo ? "two" : "front"},
                   {"ray_offset_m", o.flux.ray_offset_m},

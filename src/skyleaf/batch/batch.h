@@ -6,6 +6,7 @@
 /// and bad rows recorded instead of stopping the run.
 #include "skyleaf/report/plant_render.h"
 #include "skyleaf/score/score.h"
+#include "skyleaf/score/weather_job.h"
 #include "skyleaf/sky/sky_source.h"
 
 #include <cstddef>
@@ -25,7 +26,15 @@ struct BatchRow {
   /// Non-empty: the row is bad (its cells did not parse); recorded as a failure with
   /// this reason, nothing else of the row is used.
   std::string error;
-  SkyRequest sky;
+  SkyRequest sky;  ///< unused by a weather row
+  /// Set: a weather row (`skyleaf score PLANT --weather FILE`): it writes the four
+  /// weather files (weather_job.h) instead of the leaves table, PLY and summary.
+  std::optional<WeatherRequest> weather;
+  /// Non-empty: the row is a part (a window) of the whole weather run of this name,
+  /// which `skyleaf merge` joins from its parts (docs/batch.md); `parts` rows of the
+  /// jobs file are parts of it.
+  std::string part_of;
+  std::size_t parts = 0;
   ScoreOptions options;
   /// Set: also render OUT/rows/<id>/<stem>.png (or .svg, .pdf: render_format) from this
   /// view (`skyleaf score --render`).
@@ -47,6 +56,8 @@ struct RowOutcome {
   std::string plant;
   RowStatus status = RowStatus::kFailed;
   std::string reason;  ///< for kFailed
+  std::string part_of;    ///< BatchRow::part_of
+  std::size_t parts = 0;  ///< BatchRow::parts
 };
 
 /// Where a run is, for a progress display.
@@ -79,6 +90,7 @@ struct BatchReport {
   uint64_t rays = 0;
   double seconds = 0.0;
   std::size_t skies_loaded = 0;     ///< distinct skies computed or read
+  std::size_t weather_files_read = 0;  ///< distinct (weather file, reading options) read
   std::size_t plants_prepared = 0;  ///< plants loaded and their scenes built
 };
 

@@ -86,6 +86,40 @@ JobsFile read_jobs_file(const std::string& path) {
   return jobs;
 }
 
+std::map<std::string, std::size_t> part_groups(const JobsFile& jobs) {
+  std::map<std::string, std::size_t> parts;
+  const std::optional<std::size_t> part_column = jobs.column("part-of");
+  if (!part_column) return parts;
+  std::map<std::string, const JobsRow*> first;  // group → its first part
+  std::map<std::string, std::size_t> ids;
+  for (const JobsRow& r : jobs.rows) ids[r.id] = r.row;
+  for (const JobsRow& r : jobs.rows) {
+    const CsvCell& cell = r.cells[*part_column];
+    if (cell.text.empty()) continue;
+    const std::string at = where(jobs.path, cell);
+    if (!is_plain_name(cell.text))
+      throw InputError(at + "part-of '" + cell.text +
+                       "' must be a plain name of letters, digits, '.', '_' and '-' (it names the merged folder)");
+    if (ids.count(cell.text))
+      throw InputError(at + "part-of '" + cell.text + "' is the id of row " + std::to_string(ids[cell.text]) +
+                       ": name the whole run apart from its parts");
+    if (jobs.cell(r, "weather").empty())
+      throw InputError(at + "part-of goes with a weather cell: only weather rows are parts of a run");
+    const auto [it, fresh] = first.emplace(cell.text, &r);
+    ++parts[cell.text];
+    if (fresh) continue;
+    for (std::size_t c = 0; c < jobs.columns.size(); ++c) {
+      const std::string& name = jobs.columns[c].text;
+      if (name == "id" || name == "from" || name == "to") continue;
+      if (r.cells[c].text != it->second->cells[c].text)
+        throw InputError(where(jobs.path, r.cells[c]) + "part of '" + cell.text + "' with " + name + " '" +
+                         r.cells[c].text + "', but its part on line " + std::to_string(it->second->line) + " has '" +
+                         it->second->cells[c].text + "': the parts of a run differ only in id, from and to");
+    }
+  }
+  return parts;
+}
+
 void require_known_columns(const JobsFile& jobs, const std::vector<std::string>& known) {
   for (const CsvCell& c : jobs.columns) {
     if (c.text == "plant" || c.text == "id") continue;

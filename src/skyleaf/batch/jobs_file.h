@@ -6,6 +6,7 @@
 #include "skyleaf/core/csv_reader.h"
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,13 @@ struct JobsFile {
 /// or fewer cells than the header, an id that is not a plain name ([A-Za-z0-9._-], not
 /// "." or "..", at most 100 characters) and ids used twice. No data row is an error too.
 JobsFile read_jobs_file(const std::string& path);
+
+/// The whole runs that rows are parts of (column `part-of`, docs/batch.md) and how many
+/// rows each has. Throws InputError naming file:line:column for a part-of that is not a
+/// plain name or is the id of a row, a part without a `weather` cell, and parts of one
+/// run whose cells differ other than in `id`, `from` and `to` (parts are windows of
+/// one run: same plant, weather and settings).
+std::map<std::string, std::size_t> part_groups(const JobsFile& jobs);
 
 /// Throws InputError "<file>:1:<column>: unknown column 'x' …" for the first column
 /// not in `known` (`plant`, `id` are always known), listing what is.

@@ -44,6 +44,10 @@ std::vector<std::string> text_lines(const std::string& text) {
 json row_json(const RowOutcome& r) {
   json j = {{"row", r.row}, {"id", r.id}, {"plant", r.plant}, {"status", row_status_name(r.status)}};
   if (r.status == RowStatus::kFailed) j["reason"] = r.reason;
+  if (!r.part_of.empty()) {
+    j["part_of"] = r.part_of;
+    j["parts"] = r.parts;
+  }
   return j;
 }
 
@@ -76,6 +80,10 @@ std::vector<OutputRow> read_batch_output(const std::string& dir) {
       o.outcome.plant = r.at("plant").get<std::string>();
       o.outcome.status = parse_status(r.at("status").get<std::string>(), json_path);
       if (o.outcome.status == RowStatus::kFailed) o.outcome.reason = r.at("reason").get<std::string>();
+      if (r.contains("part_of")) {
+        o.outcome.part_of = r.at("part_of").get<std::string>();
+        o.outcome.parts = r.at("parts").get<std::size_t>();
+      }
       index[o.outcome.row] = rows.size();
       rows.push_back(std::move(o));
     }
@@ -107,7 +115,7 @@ std::vector<OutputRow> read_batch_output(const std::string& dir) {
 bool same_row(const OutputRow& a, const OutputRow& b) {
   return a.outcome.id == b.outcome.id && a.outcome.plant == b.outcome.plant &&
          (a.outcome.status == RowStatus::kFailed) == (b.outcome.status == RowStatus::kFailed) &&
-         a.outcome.reason == b.outcome.reason && a.leaves == b.leaves;
+         a.outcome.reason == b.outcome.reason && a.outcome.part_of == b.outcome.part_of && a.leaves == b.leaves;
 }
 
 }  // namespace
@@ -150,7 +158,8 @@ std::string batch_json(const BatchReport& report, const BatchOptions& options) {
   j["shard"] = options.shard;
   j["summary"] = {{"rows", report.rows.size()}, {"skipped", report.skipped}, {"done", report.done},
                   {"failed", report.failed},    {"rays", report.rays},       {"seconds", report.seconds},
-                  {"skies_loaded", report.skies_loaded}, {"plants_prepared", report.plants_prepared}};
+                  {"skies_loaded", report.skies_loaded}, {"weather_files_read", report.weather_files_read},
+                  {"plants_prepared", report.plants_prepared}};
   json rows = json::array();
   for (const RowOutcome& r : report.rows) rows.push_back(row_json(r));
   j["rows"] = rows;

@@ -1,0 +1,124 @@
+// Weather rows of `skyleaf batch`: each equals `skyleaf score --weather` on its own, a
+// weather file is read once for the rows that share it, bad rows fail with the reason,
+// and the manifest redoes a row when the weather file's bytes change.
+#include "batch_test_util.h"
+#include "cli_run.h"
+#include "netcdf_values.h"
+#include "skyleaf/batch/merge_tables.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace skyleaf {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_cli;
+
+// Lexically normal, as a batch names a cell's file (docs/batch.md), so that the summaries match.
+const std::string kChicago =
+    (fs::path(SKYLEAF_SHARED_DIR) / "weather/USA_IL_Chicago-OHare.Intl.AP.725300_TMY3.epw").lexically_normal().string();
+
+// The weather summary without the measured seconds.
+nlohmann::json weather_summary(const std::string& path) {
+  nlohmann::json j = nlohmann::json::parse(test::read_file(path));
+  j.erase("seconds");
+  return j;
+}
+
+TEST(CliBatchWeather, WeatherRowEqualsSkyleafScoreAlone) {
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  test::write_text(dir / "jobs.csv",
+                   "id,plant,weather,from,to,tz,lights,receivers,model,albedo\n"
+                   "june," + rosette + "," + kChicago + ",1979-06-16T00:00,1979-06-18T12:00,America/Chicago,16,leaf.*,,\n"
+                   "uniform," + rosette + "," + kChicago + ",1979-06-16T00:00,1979-06-17T00:00,America/Chicago,64,,uniform,0.3\n");
+  const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out"});
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.err.find("0 skipped, 2 done, 0 failed"), std::string::npos) << b.err;
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(dir / "out/batch.json"))["summary"];
+  EXPECT_EQ(summary["weather_files_read"], 1) << "both rows read the file with the same options";
+  EXPECT_EQ(summary["skies_loaded"], 0) << "a weather row computes no sky of the sky flags";
+  EXPECT_EQ(test::read_file(dir / "out/leaves.csv"), batch_leaves_header()) << "weather rows have no leaves table";
+
+  const std::vector<std::pair<std::string, std::vector<std::string>>> runs = {
+      {"june", {"--from", "1979-06-16T00:00", "--to", "1979-06-18T12:00", "--tz", "America/Chicago", "--lights", "16",
+                "--receivers", "leaf.*"}},
+      {"uniform", {"--from", "1979-06-16T00:00", "--to", "1979-06-17T00:00", "--tz", "America/Chicago", "--lights", "64",
+                   "--model", "uniform", "--albedo", "0.3"}}};
+  for (const auto& [id, flags] : runs) {
+    std::vector<std::string> args = {"score", rosette, "--weather", kChicago, "-o", dir / ("score_" + id), "-q"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    ASSERT_EQ(run_cli(args).code, 0) << id;
+    const std::string mine = dir / ("out/rows/" + id + "/rosette"), theirs = dir / ("score_" + id + "/rosette");
+    EXPECT_EQ(test::read_file(mine + ".weather.csv"), test::read_file(theirs + ".weather.csv")) << id;
+    EXPECT_EQ(test::read_file(mine + ".daily.csv"), test::read_file(theirs + ".daily.csv")) << id;
+    EXPECT_EQ(weather_summary(mine + ".weather.json"), weather_summary(theirs + ".weather.json")) << id;
+    EXPECT_EQ(test::netcdf_values(mine + ".timeseries.nc"), test::netcdf_values(theirs + ".timeseries.nc")) << id;
+  }
+}
+
+TEST(CliBatchWeather, BadWeatherRowsFailWithTheirReason) {
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  test::write_text(dir / "jobs.csv",
+                   "id,plant,weather,at,sky,skip-missing,lat,from,to,lights\n"
+                   "missing," + rosette + ",nowhere.epw,,,,,,,16\n"
+                   "instant," + rosette + "," + kChicago + ",2026-06-21T12:00Z,,,,,,16\n"
+                   "skydir," + rosette + "," + kChicago + ",,somesky,,,,,16\n"
+                   "epwlat," + rosette + "," + kChicago + ",,,,40,,,16\n"
+                   "notweather," + rosette + ",,,,true,,,,16\n"
+                   "notxt," + rosette + ",weather.txt,,,,,,,16\n"
+                   "outside," + rosette + "," + kChicago + ",,,,,2030-01-01T00:00Z,2030-01-02T00:00Z,16\n"
+                   "badp," + rosette + "," + kChicago + ",,,,,1979-06-16T00:00Z,1979-06-17T00:00Z,7\n");
+  const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"});
+  EXPECT_EQ(b.code, 2) << b.err;
+  const std::string failures = test::read_file(dir / "out/failures.csv");
+  for (const char* reason :
+       {"missing,", "nowhere.epw' does not exist", "jobs.csv:3: --at does not go with --weather",
+        "jobs.csv:4: --sky does not go with --weather", "jobs.csv:5: --lat does not go with an EPW --weather file",
+        "jobs.csv:6: --skip-missing goes with --weather", "weather.txt: expected an EnergyPlus .epw file or a .csv table",
+        "no weather step lies in 2030-01-01T00:00:00Z", "badp,"})
+    EXPECT_NE(failures.find(reason), std::string::npos) << reason << "\n" << failures;
+  EXPECT_EQ(test::row_statuses(dir / "out").size(), 8u);
+  for (const auto& [id, status] : test::row_statuses(dir / "out")) EXPECT_EQ(status, "failed") << id;
+  EXPECT_FALSE(fs::exists(dir / "out/rows"));
+}
+
+TEST(CliBatchWeather, RerunSkipsFinishedWeatherRowsAndRedoesThemWhenTheFileChanges) {
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  fs::copy_file(kChicago, dir / "chicago.epw");
+  test::write_text(dir / "jobs.csv", "id,plant,weather,from,to,lights\n"
+                                     "day," + rosette + ",chicago.epw,1979-06-16T05:00Z,1979-06-17T05:00Z,16\n"
+                                     "other," + rosette + ",chicago.epw,1979-06-16T05:00Z,1979-06-16T17:00Z,16\n");
+  const std::vector<std::string> cmd = {"batch", dir / "jobs.csv", "-o", dir / "out"};
+  ASSERT_EQ(run_cli(cmd).code, 0);
+  const std::string first = test::read_file(dir / "out/rows/day/rosette.weather.csv");
+  test::CliResult r = run_cli(cmd);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("2 skipped, 0 done, 0 failed"), std::string::npos) << r.err;
+
+  // One output lost: that row only. Then the file's bytes change at the same size (a
+  // dry-bulb temperature, which moves the sun's refraction): both rows.
+  fs::remove(dir / "out/rows/other/rosette.daily.csv");
+  r = run_cli(cmd);
+  EXPECT_NE(r.err.find("1 skipped, 1 done, 0 failed"), std::string::npos) << r.err;
+  std::string epw = test::read_file(dir / "chicago.epw");
+  const std::size_t row = epw.find("\n1979,6,16,12,");
+  ASSERT_NE(row, std::string::npos);
+  std::size_t temperature = row + 1;  // field 7, the dry-bulb temperature (30.0)
+  for (int field = 1; field < 7; ++field) temperature = epw.find(',', temperature) + 1;
+  ASSERT_EQ(epw.substr(temperature, 5), "30.0,");
+  epw[temperature] = '2';
+  test::write_text(dir / "chicago.epw", epw);
+  r = run_cli(cmd);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("0 skipped, 2 done, 0 failed"), std::string::npos) << r.err;
+  EXPECT_EQ(test::row_statuses(dir / "out").at("day"), "done");
+  EXPECT_NE(test::read_file(dir / "out/rows/day/rosette.weather.csv"), first) << "17:00Z's sun is refracted anew";
+}
+
+}  // namespace
+}  // namespace skyleaf
