@@ -24,6 +24,9 @@ void add_merge_command(CLI::App& app, Command& command) {
       if (!args->quiet)
         err << "skyleaf merge: " << r.inputs << " inputs, " << r.rows << " rows (" << r.complete << " complete, "
             << r.failed << " failed), " << r.leaves << " leaves; wrote " << args->output << "/leaves.csv\n";
+      for (const std::string& run : r.runs_merged)
+        if (!args->quiet) err << "  joined the parts of weather run " << run << " into " << args->output << "/rows/" << run << "/\n";
+      for (const std::string& run : r.runs_incomplete) err << "skyleaf merge: weather run " << run << "; not joined\n";
     };
   });
 }

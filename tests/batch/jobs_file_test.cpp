@@ -106,3 +106,32 @@ TEST(JobsFile, UnknownColumnNamesItsPlace) {
 
 }  // namespace
 }  // namespace skyleaf
+
+namespace skyleaf {
+namespace {
+
+TEST(JobsFile, PartGroupsCountTheirRowsAndRefuseWhatIsNotAWindowOfOneRun) {
+  test::TempDir dir;
+  const std::string header = "id,plant,weather,from,to,lights,part-of\n";
+  const std::string a = "a,p.obj,w.epw,1979-06-01T00:00Z,1979-06-02T00:00Z,16,june\n";
+  const std::string b = "b,p.obj,w.epw,1979-06-02T00:00Z,1979-06-03T00:00Z,16,june\n";
+  const JobsFile ok = read_jobs_file(write(dir, "ok.csv", header + a + b + "c,p.obj,w.epw,,,16,\n"));
+  EXPECT_EQ(part_groups(ok), (std::map<std::string, std::size_t>{{"june", 2}}));
+  EXPECT_TRUE(part_groups(read_jobs_file(write(dir, "none.csv", "plant\np.obj\n"))).empty());
+
+  const auto error = [&](const std::string& name, const std::string& rows) {
+    return error_of([&] { part_groups(read_jobs_file(write(dir, name, header + rows))); });
+  };
+  EXPECT_NE(error("lights.csv", a + "b,p.obj,w.epw,1979-06-02T00:00Z,1979-06-03T00:00Z,64,june\n")
+                .find("lights.csv:3:51: part of 'june' with lights '64', but its part on line 2 has '16'"),
+            std::string::npos);
+  EXPECT_NE(error("id.csv", a + "june,p.obj,w.epw,,,16,\n").find("id.csv:2:54: part-of 'june' is the id of row 2"),
+            std::string::npos);
+  EXPECT_NE(error("name.csv", "a,p.obj,w.epw,,,16,a/b\n").find("name.csv:2:20: part-of 'a/b' must be a plain name"),
+            std::string::npos);
+  EXPECT_NE(error("sky.csv", "a,p.obj,,,,16,june\n").find("sky.csv:2:15: part-of goes with a weather cell"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace skyleaf

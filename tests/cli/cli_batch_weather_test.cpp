@@ -4,10 +4,12 @@
 #include "batch_test_util.h"
 #include "cli_run.h"
 #include "netcdf_values.h"
+#include "tiny_plant.h"
 #include "skyleaf/batch/merge_tables.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 namespace skyleaf {
@@ -118,6 +120,94 @@ TEST(CliBatchWeather, RerunSkipsFinishedWeatherRowsAndRedoesThemWhenTheFileChang
   EXPECT_NE(r.err.find("0 skipped, 2 done, 0 failed"), std::string::npos) << r.err;
   EXPECT_EQ(test::row_statuses(dir / "out").at("day"), "done");
   EXPECT_NE(test::read_file(dir / "out/rows/day/rosette.weather.csv"), first) << "17:00Z's sun is refracted anew";
+}
+
+}  // namespace
+}  // namespace skyleaf
+
+namespace skyleaf {
+namespace {
+
+// The four files of a merged run against those of the one row over the whole run.
+void expect_same_run(const std::string& merged, const std::string& one) {
+  EXPECT_EQ(test::read_file(merged + ".weather.csv"), test::read_file(one + ".weather.csv"));
+  EXPECT_EQ(test::read_file(merged + ".daily.csv"), test::read_file(one + ".daily.csv"));
+  EXPECT_EQ(test::netcdf_values(merged + ".timeseries.nc"), test::netcdf_values(one + ".timeseries.nc"));
+  nlohmann::json m = weather_summary(merged + ".weather.json"), o = weather_summary(one + ".weather.json");
+  // Parts trace their own daylight coefficients (more rays), and add their beams up in
+  // another order.
+  EXPECT_GT(m["rays"].get<double>(), o["rays"].get<double>());
+  const double direct = o["energy_horizontal_mj_m2"]["direct_modelled"].get<double>();
+  EXPECT_NEAR(m["energy_horizontal_mj_m2"]["direct_modelled"].get<double>(), direct, 1e-12 * direct);
+  for (nlohmann::json* j : {&m, &o}) {
+    j->erase("rays");
+    (*j)["energy_horizontal_mj_m2"].erase("direct_modelled");
+  }
+  EXPECT_EQ(m, o);
+}
+
+TEST(CliBatchWeather, PartsInShardsMergeIntoTheOneRun) {
+  // Three windows of one run, cut at 10:00 and 16:00 local standard time, on step
+  // boundaries (so two days have steps in two parts), run in two shards: the merge equals the one row.
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  const std::string common = rosette + ",chicago.epw,16,leaf.*,";
+  fs::copy_file(kChicago, dir / "chicago.epw");
+  test::write_text(dir / "jobs.csv", "id,plant,weather,lights,receivers,from,to,part-of\n"
+                                     "whole," + common + "1979-06-16T00:00-06:00,1979-06-19T00:00-06:00,\n"
+                                     "p1," + common + "1979-06-16T00:00-06:00,1979-06-17T10:00-06:00,june\n"
+                                     "p2," + common + "1979-06-17T10:00-06:00,1979-06-18T16:00-06:00,june\n"
+                                     "p3," + common + "1979-06-18T16:00-06:00,1979-06-19T00:00-06:00,june\n");
+  for (const char* shard : {"1/2", "2/2"}) {
+    const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / ("out" + std::string(1, shard[0])), "--shard", shard, "-q"});
+    ASSERT_EQ(b.code, 0) << b.err;
+  }
+  const test::CliResult m = run_cli({"merge", dir / "out1", dir / "out2", "-o", dir / "merged"});
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.err.find("joined the parts of weather run june"), std::string::npos) << m.err;
+  expect_same_run(dir / "merged/rows/june/rosette", dir / "out1/rows/whole/rosette");
+  const nlohmann::json runs = nlohmann::json::parse(test::read_file(dir / "merged/batch.json"))["weather_runs"];
+  EXPECT_EQ(runs, nlohmann::json::parse(R"([{"id":"june","parts":3,"complete":3,"status":"merged"}])"));
+  EXPECT_NE(test::read_file(dir / "merged/rows/june/rosette.daily.csv").find("\n1979-06-17,"), std::string::npos);
+}
+
+TEST(CliBatchWeather, TwelveMonthsOfATypicalYearMergeIntoTheYear) {
+  // A TMY file takes each month from another year: the months, written by
+  // scripts/weather_month_rows.sh, join in file order into the whole file's run.
+  test::TempDir dir;
+  const std::string plant = test::write_tiny_plant(dir);
+  const std::string script = std::string(SKYLEAF_SOURCE_DIR) + "/scripts/weather_month_rows.sh";
+  ASSERT_EQ(std::system(("bash " + script + " " + kChicago + " " + plant + " year lights=4 model=uniform > " + dir / "jobs.csv").c_str()), 0);
+  std::string jobs = test::read_file(dir / "jobs.csv");
+  EXPECT_NE(jobs.find("year_m02," + plant + "," + kChicago + ",1977-02-01T00:00:00-06:00,1977-03-01T00:00:00-06:00,year,4,uniform\n"),
+            std::string::npos) << jobs;
+  test::write_text(dir / "jobs.csv", jobs + "whole," + plant + "," + kChicago + ",,,,4,uniform\n");
+  ASSERT_EQ(run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"}).code, 0);
+  ASSERT_EQ(run_cli({"merge", dir / "out", "-o", dir / "merged", "-q"}).code, 0);
+  expect_same_run(dir / "merged/rows/year/tiny", dir / "out/rows/whole/tiny");
+}
+
+TEST(CliBatchWeather, MergeJoinsNoRunWithAPartMissingAndRefusesOverlappingParts) {
+  test::TempDir dir;
+  const std::string rosette = test::bundled_plant("rosette.obj");
+  const std::string common = rosette + "," + kChicago + ",16,";
+  test::write_text(dir / "jobs.csv", "id,plant,weather,lights,from,to,part-of\n"
+                                     "a," + common + "1979-06-16T05:00Z,1979-06-16T17:00Z,june\n"
+                                     "b," + common + "2030-01-01T00:00Z,2030-01-02T00:00Z,june\n"
+                                     "c," + common + "1979-06-16T05:00Z,1979-06-16T12:00Z,over\n"
+                                     "d," + common + "1979-06-16T11:00Z,1979-06-16T17:00Z,over\n");
+  EXPECT_EQ(run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"}).code, 2) << "row b has no step";
+  test::CliResult m = run_cli({"merge", dir / "out", "-o", dir / "merged"});
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.err.find("parts overlap at 1979-06-16T11:00:00Z"), std::string::npos) << m.err;
+  test::write_text(dir / "jobs.csv", "id,plant,weather,lights,from,to,part-of\n"
+                                     "a," + common + "1979-06-16T05:00Z,1979-06-16T17:00Z,june\n"
+                                     "b," + common + "2030-01-01T00:00Z,2030-01-02T00:00Z,june\n");
+  EXPECT_EQ(run_cli({"batch", dir / "jobs.csv", "-o", dir / "out2", "-q"}).code, 2);
+  m = run_cli({"merge", dir / "out2", "-o", dir / "merged2"});
+  EXPECT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.err.find("weather run june: 1 of 2 parts complete; not joined"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(dir / "merged2/rows/june"));
 }
 
 }  // namespace

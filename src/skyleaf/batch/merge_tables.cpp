@@ -1,5 +1,8 @@
 #include "skyleaf/batch/merge_tables.h"
 
+#include "skyleaf/batch/batch_manifest.h"
+#include "skyleaf/batch/merge_weather.h"
+
 #include "skyleaf/core/atomic_file.h"
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/core/error.h"
@@ -118,6 +121,36 @@ bool same_row(const OutputRow& a, const OutputRow& b) {
          a.outcome.reason == b.outcome.reason && a.outcome.part_of == b.outcome.part_of && a.leaves == b.leaves;
 }
 
+// The weather runs whose parts are among `rows`: each joined into OUT/rows/<run>/ when
+// every part is complete, else reported. Parts are joined in row order (the jobs file's).
+json merge_weather_runs(const std::map<std::size_t, OutputRow>& rows, const std::string& out_dir, MergeReport& report) {
+  std::map<std::string, std::vector<const OutputRow*>> runs;
+  for (const auto& [row, o] : rows)
+    if (!o.outcome.part_of.empty()) runs[o.outcome.part_of].push_back(&o);
+  json out = json::array();
+  for (const auto& [run, parts] : runs) {
+    std::vector<WeatherPart> complete;
+    for (const OutputRow* o : parts) {
+      if (o->outcome.status == RowStatus::kFailed) continue;
+      const std::string stem = std::filesystem::path(o->outcome.plant).stem().string();
+      complete.push_back({o->outcome.id, (std::filesystem::path(row_directory(o->source, o->outcome.id)) / stem).string()});
+    }
+    const std::size_t expected = parts.front()->outcome.parts;
+    const bool whole = complete.size() == expected;
+    if (whole) {
+      const std::string stem = std::filesystem::path(parts.front()->outcome.plant).stem().string();
+      merge_weather_parts(complete, (std::filesystem::path(row_directory(out_dir, run)) / stem).string());
+      report.runs_merged.push_back(run);
+    } else {
+      report.runs_incomplete.push_back(run + ": " + std::to_string(complete.size()) + " of " + std::to_string(expected) +
+                                       " parts complete");
+    }
+    out.push_back({{"id", run}, {"parts", expected}, {"complete", complete.size()},
+                   {"status", whole ? "merged" : "incomplete"}});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string batch_leaves_header() { return std::string("row,row_id,") + kLeafColumns + ",energy_j\n"; }
@@ -199,6 +232,7 @@ MergeReport merge_batch_outputs(const std::vector<std::string>& inputs, const st
     for (char c : o.leaves) report.leaves += c == '\n';
   }
   make_directories(out_dir);
+  const json runs = merge_weather_runs(merged, out_dir, report);
   const std::filesystem::path out(out_dir);
   write_text_atomically((out / "leaves.csv").string(), leaves);
   write_text_atomically((out / "failures.csv").string(), failures_csv(outcomes));
@@ -209,6 +243,7 @@ MergeReport merge_batch_outputs(const std::vector<std::string>& inputs, const st
   j["summary"] = {{"rows", report.rows}, {"complete", report.complete}, {"failed", report.failed},
                   {"leaves", report.leaves}};
   j["rows"] = rows;
+  if (!runs.empty()) j["weather_runs"] = runs;
   write_text_atomically((out / "batch.json").string(), j.dump(2) + "\n");
   return report;
 }

@@ -31,10 +31,14 @@ struct MergeReport {
   std::size_t complete = 0;  ///< rows with leaves
   std::size_t failed = 0;
   std::size_t leaves = 0;    ///< lines of MERGED/leaves.csv
+  std::vector<std::string> runs_merged;      ///< weather runs joined from their parts
+  std::vector<std::string> runs_incomplete;  ///< "id: k of n parts complete", not written
 };
 
 /// Joins batch (or shard) output folders into out_dir: leaves.csv and failures.csv with
-/// rows sorted by `row`, and a batch.json listing every row. A row present in several
+/// rows sorted by `row`, and a batch.json listing every row. Each weather run whose
+/// parts (rows with part_of) are all complete is joined into out_dir/rows/<run>/
+/// (merge_weather.h); a run with a part missing or failed is listed, not written. A row present in several
 /// inputs must be identical in all of them. Throws InputError naming the folder for a
 /// folder without a finished batch (no batch.json), different leaves headers, a row
 /// that differs between inputs, or one id given to two rows; IoError on write failure.

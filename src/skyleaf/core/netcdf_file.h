@@ -3,7 +3,8 @@
 /// doubles with text attributes, and slabs written along the first dimension as they
 /// are made, so a time series never has to be held whole. The file is written under a
 /// temporary name beside its final one and renamed by commit(): a reader never sees a
-/// partial file, and an abandoned writer leaves nothing.
+/// partial file, and an abandoned writer leaves nothing. read_netcdf reads such a file
+/// back whole (to join the parts of a run).
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -44,5 +45,34 @@ class NetcdfFile {
   std::vector<std::vector<std::size_t>> var_dims_;  // dimension lengths per variable id
   std::vector<std::size_t> dim_length_;
 };
+
+/// A file of dimensions, text attributes and double or int64 variables (what NetcdfFile
+/// writes), held whole.
+struct NetcdfContents {
+  struct Dimension {
+    std::string name;
+    std::size_t length = 0;
+  };
+  struct Variable {
+    std::string name;
+    std::vector<int> dims;  ///< indices into `dimensions`, slowest first
+    bool integer = false;   ///< int64 (values in `integers`), else double (`doubles`)
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::vector<double> doubles;
+    std::vector<long long> integers;
+  };
+  std::vector<Dimension> dimensions;
+  std::vector<std::pair<std::string, std::string>> attributes;  ///< global
+  std::vector<Variable> variables;  ///< in definition order
+};
+
+/// Reads every dimension, text attribute and variable of `path`. InputError naming the
+/// file if it cannot be opened or holds anything else (groups, other types, attributes
+/// that are not text).
+NetcdfContents read_netcdf(const std::string& path);
+
+/// Writes `contents` to `path` as NetcdfFile does (definitions in the given order, then
+/// the values), renamed into place whole.
+void write_netcdf(const std::string& path, const NetcdfContents& contents);
 
 }  // namespace skyleaf
