@@ -11,7 +11,10 @@
 #   - resubmitting the same command after losing one row's outputs redoes that row
 #     only and merges to the same bytes again (the resume path of docs/slurm.md);
 #   - a bad jobs file fails every task (it is not mistaken for failed rows) and the
-#     merge is cancelled.
+#     merge is cancelled;
+#   - a week of the Chicago weather cut into two parts (part-of) in different tasks
+#     merges into the tables of the one row over the week (when ../shared/weather has
+#     the file).
 # Installs slurm-wlm and munge with apt-get if they are missing. Prints "SKIPPED: …"
 # and exits 0 only where Slurm cannot run here (not root, no apt, daemons do not start);
 # any wrong result exits 1. Always stops the daemons it started and removes its folder
@@ -202,4 +205,30 @@ grep -q "unknown column 'lightz'" "$tmp/bad/logs/batch-${job_ids% *}_1.out" ||
   fail "the failed task's log does not say why"
 [ ! -e "$tmp/bad/merged" ] || fail "a merge was written for a failed job"
 say "a bad jobs file fails all $shards tasks and cancels the merge"
+
+# --- a weather run in two parts, merged into the one run's tables ----------------------
+chicago="$root/../shared/weather/USA_IL_Chicago-OHare.Intl.AP.725300_TMY3.epw"
+if [ -f "$chicago" ]; then
+  ln -s "$chicago" "$tmp/job/chicago.epw"
+  cat >"$tmp/job/weather.csv" <<'CSV'
+id,plant,weather,from,to,lights,receivers,part-of
+week,plants/rosette.obj,chicago.epw,1979-06-16T00:00-06:00,1979-06-23T00:00-06:00,16,leaf.*,
+wk_a,plants/rosette.obj,chicago.epw,1979-06-16T00:00-06:00,1979-06-19T13:00-06:00,16,leaf.*,wk
+wk_b,plants/rosette.obj,chicago.epw,1979-06-19T13:00-06:00,1979-06-23T00:00-06:00,16,leaf.*,wk
+CSV
+  submit_and_wait "$tmp/job/weather.csv" "$tmp/weather" COMPLETED COMPLETED
+  one="$tmp/weather/shard-1/rows/week/rosette" merged="$tmp/weather/merged/rows/wk/rosette"
+  [ -f "$tmp/weather/shard-2/rows/wk_a/rosette.timeseries.nc" ] && [ -f "$tmp/weather/shard-3/rows/wk_b/rosette.timeseries.nc" ] ||
+    fail "the weather parts are not in shards 2 and 3"
+  for f in weather.csv daily.csv; do
+    cmp "$one.$f" "$merged.$f" || fail "merged $f of the two weather parts differs from the one run's"
+  done
+  if command -v ncdump >/dev/null; then
+    cmp <(ncdump "$one.timeseries.nc" | tail -n +2) <(ncdump "$merged.timeseries.nc" | tail -n +2) ||
+      fail "the merged time series differs from the one run's"
+  fi
+  say "a week of weather in two parts merged into the one run's tables"
+else
+  say "no $chicago: the weather job is left out"
+fi
 say "PASSED in $((SECONDS - start_s)) s"
