@@ -212,3 +212,40 @@ TEST(CliBatchWeather, MergeJoinsNoRunWithAPartMissingAndRefusesOverlappingParts)
 
 }  // namespace
 }  // namespace skyleaf
+
+namespace skyleaf {
+namespace {
+
+TEST(CliBatchWeather, CsvWeatherRowsReadOncePerReadingOptions) {
+  // One CSV table read by three rows: two with the same options share a read, the one
+  // labelled otherwise reads it again; each equals `skyleaf score` on its own.
+  test::TempDir dir;
+  const std::string plant = test::write_tiny_plant(dir);
+  std::string csv = "time,ghi\n";
+  for (int h = 1; h <= 24; ++h) {
+    char t[48];
+    std::snprintf(t, sizeof t, "2026-06-%02dT%02d:00,%g\n", h == 24 ? 22 : 21, h % 24,
+                  std::max(0.0, 800.0 * std::sin(3.14159265 * (h - 6.5) / 14.0)));
+    csv += t;
+  }
+  test::write_text(dir / "day.csv", csv);
+  test::write_text(dir / "jobs.csv", "id,plant,weather,lat,lon,tz,lights,interval-label,samples\n"
+                                     "a,tiny.obj,day.csv,51.97,5.67,Etc/GMT-1,16,,\n"
+                                     "b,tiny.obj,day.csv,51.97,5.67,Etc/GMT-1,16,,4\n"
+                                     "c,tiny.obj,day.csv,51.97,5.67,Etc/GMT-1,16,middle,\n"
+                                     "d,tiny.obj,day.csv,,,Etc/GMT-1,16,,\n");
+  const test::CliResult b = run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"});
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(test::read_file(dir / "out/failures.csv").find("jobs.csv:5: --weather " + dir / "day.csv" + ": a CSV weather file names no place"),
+            std::string::npos) << test::read_file(dir / "out/failures.csv");
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(dir / "out/batch.json"))["summary"];
+  EXPECT_EQ(summary["weather_files_read"], 2);
+  ASSERT_EQ(run_cli({"score", plant, "--weather", dir / "day.csv", "--lat", "51.97", "--lon", "5.67", "--tz", "Etc/GMT-1",
+                     "--lights", "16", "--interval-label", "middle", "-o", dir / "score", "-q"}).code, 0);
+  EXPECT_EQ(test::read_file(dir / "out/rows/c/tiny.weather.csv"), test::read_file(dir / "score/tiny.weather.csv"));
+  EXPECT_EQ(test::read_file(dir / "out/rows/c/tiny.daily.csv"), test::read_file(dir / "score/tiny.daily.csv"));
+  EXPECT_NE(test::read_file(dir / "out/rows/a/tiny.weather.csv"), test::read_file(dir / "out/rows/c/tiny.weather.csv"));
+}
+
+}  // namespace
+}  // namespace skyleaf
