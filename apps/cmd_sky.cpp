@@ -24,8 +24,7 @@ struct SkyArgs {
 
 void run_sky(const SkyArgs& a, const CLI::App& app, std::ostream& out) {
   if (!a.weather.file.empty()) return run_weather_sky(a.weather, a.sky, a.output, a.quiet, app, out);
-  for (const char* flag : {"--skip-missing", "--interval", "--interval-label", "--quantity", "--every", "--year"})
-    if (app.count(flag) > 0) throw InputError(std::string(flag) + " goes with --weather");
+  refuse_weather_only_flags(app);
   SkyConditions conditions;
   DiscretizeOptions options;
   resolve_sky_flags(a.sky, conditions, options);

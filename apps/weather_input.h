@@ -1,16 +1,16 @@
 #pragma once
-/// The weather flags shared by `skyleaf score --weather` and `skyleaf sky --weather`:
-/// the file and how to read it, into a series and the window of its steps to run.
+/// The weather flags shared by `skyleaf score --weather`, `skyleaf sky --weather` and
+/// batch weather rows: the file and how to read it, and the flags the weather replaces.
 #include "sky_options.h"
 
-#include <skyleaf/weather/weather_series.h>
+#include <skyleaf/core/utc_time.h>
+#include <skyleaf/weather/weather_file.h>
 
 #include <CLI/CLI.hpp>
 
 #include <initializer_list>
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace skyleaf::cli {
 
@@ -19,23 +19,32 @@ struct WeatherFlags {
   bool skip_missing = false;
   std::optional<double> interval_s;       ///< CSV weather: each row's length
   std::string interval_label = "ending";  ///< CSV weather: what a row's time stands for
+  std::string decomposition = "erbs";     ///< CSV weather with GHI alone: erbs or dirint
+  std::optional<int> year;                ///< restamp every step into this year (typical-year files)
   std::string quantity = "shortwave";     ///< of the time series and the totals
   std::string every = "day";              ///< period tables: day (daily.csv), month or year as well
-  std::optional<int> year;                ///< restamp every step into this year (typical-year files)
 };
-/// Registers --weather, --skip-missing, --interval, --interval-label, --quantity and
-/// --every on `app`.
+
+/// Registers --weather, --skip-missing, --interval, --interval-label, --decomposition,
+/// --year, --quantity and --every on `app`.
 void add_weather_flags(CLI::App& app, WeatherFlags& flags);
 
-/// The series of --weather: an .epw file gives the place; a .csv file needs --lat and
-/// --lon (and takes --elevation, --tz, --interval, --interval-label); --year restamps.
-WeatherSeries read_weather(const WeatherFlags& weather, const SkyFlags& sky, const CLI::App& app);
+/// Whether `flag` was given; false for a flag `app` does not have (a batch row has no
+/// --tolerance or --refine, which the weather refuses on the command line).
+bool given(const CLI::App& app, const std::string& flag);
 
-/// The positions of the steps in --from/--to (with --tz), all when neither is given.
-std::vector<std::size_t> weather_steps(const WeatherSeries& weather, const SkyFlags& sky);
+/// --from or --to as an instant (in --tz when given); nullopt when empty.
+std::optional<UtcTime> window_flag(const std::string& text, const std::string& tz);
+
+/// Which reader and options --weather asks for. InputError for EPW with --lat, --lon,
+/// --elevation, --interval, --interval-label or --decomposition, CSV without --lat and --lon.
+WeatherFileRequest weather_file_request(const WeatherFlags& weather, const SkyFlags& sky, const CLI::App& app);
 
 /// InputError for any sky flag the weather file replaces (the place, the times, the
 /// irradiances), and for each of `also`.
 void refuse_flags_weather_gives(const CLI::App& app, std::initializer_list<const char*> also);
+
+/// InputError for a weather-only flag given without --weather.
+void refuse_weather_only_flags(const CLI::App& app);
 
 }  // namespace skyleaf::cli

@@ -1,9 +1,12 @@
 #pragma once
 /// `skyleaf score PLANT --weather FILE`: a plant over the steps of a weather file, with
-/// per-leaf time series (NetCDF), per-leaf totals and a summary (docs/weather.md).
+/// per-leaf time series (NetCDF), per-leaf totals, period tables and a summary
+/// (docs/weather.md).
 #include "score_flags.h"
 #include "sky_options.h"
 #include "weather_input.h"
+
+#include <skyleaf/score/weather_job.h>
 
 #include <CLI/CLI.hpp>
 
@@ -13,9 +16,16 @@
 
 namespace skyleaf::cli {
 
+/// The weather score the flags ask for: the file and how to read it, the window, the
+/// sky, flux and output options. InputError for a sky flag the weather replaces (--at,
+/// --sky, --steps, …), EPW with --lat/--lon/--interval, CSV without --lat/--lon, a bad
+/// p, ground, quantity or period. `app` tells which flags were given.
+WeatherRequest resolve_weather_flags(const WeatherFlags& weather, const SkyFlags& sky, const ScoreOptions& scoring,
+                                     const CLI::App& app);
+
 /// Runs the weather scoring of `plants`. An .epw file gives the place; a .csv file
 /// needs --lat and --lon (and takes --elevation). Sky flags other than the model,
-/// lights, albedo and --from/--to/--tz are refused (the weather gives the sky).
+/// lights, albedo, ground and --from/--to/--tz are refused (the weather gives the sky).
 void run_weather_score(const std::vector<std::string>& plants, const WeatherFlags& weather, const SkyFlags& sky,
                        const ScoreFlags& scoring, const std::string& output, bool quiet, const CLI::App& app,
                        std::ostream& out);

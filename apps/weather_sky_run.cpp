@@ -2,6 +2,7 @@
 
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
+#include <skyleaf/score/weather_score.h>
 #include <skyleaf/weather/cumulative_sky_output.h>
 
 namespace skyleaf::cli {
@@ -10,17 +11,18 @@ void run_weather_sky(const WeatherFlags& wf, const SkyFlags& sky, const std::str
                      const CLI::App& app, std::ostream& out) {
   refuse_flags_weather_gives(app, {"--map-size", "--format"});
   for (const char* flag : {"--quantity", "--every"})
-    if (app.count(flag) > 0)
+    if (given(app, flag))
       throw InputError(std::string(flag) + " goes with skyleaf score --weather (a sky has no leaves to total)");
   CumulativeSkyOptions options;
-  options.sky.model = app.count("--model") > 0 ? parse_sky_model(sky.model) : parse_sky_model("perez");
+  options.sky.model = given(app, "--model") ? parse_sky_model(sky.model) : parse_sky_model("perez");
   options.sky.faces = sky.discretize.lights;
   options.sky.albedo = sky.discretize.albedo;
-  options.sky.ground = app.count("--ground") > 0 ? parse_ground_rule(sky.ground) : GroundRule::kHemisphere;
+  options.sky.ground = given(app, "--ground") ? parse_ground_rule(sky.ground) : GroundRule::kHemisphere;
   options.sun_merge_deg = sky.discretize.sun_merge_deg;
   ground_directions(sky_basis(options.sky.faces), options.sky.ground);  // validates p and the ground
-  const WeatherSeries weather = read_weather(wf, sky, app);
-  const std::vector<std::size_t> steps = weather_steps(weather, sky);
+  const WeatherSeries weather = read_weather_file(weather_file_request(wf, sky, app));
+  const std::vector<std::size_t> steps =
+      weather_window(weather, window_flag(sky.from, sky.tz), window_flag(sky.to, sky.tz));
   const CumulativeSky cumulative = cumulative_weather_sky(weather, steps, options);
   check_output_directory(output);
   make_directories(output);

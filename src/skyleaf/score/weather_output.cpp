@@ -66,6 +66,12 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
   sun_ = per_leaf(flux + "sun" + flux_suffix, u.flux, "direct beam intercepted by the leaf, mean over the step");
   sky_ = per_leaf(flux + "sky" + flux_suffix, u.flux, "diffuse sky light intercepted by the leaf, mean over the step");
   ground_ = per_leaf(flux + "ground" + flux_suffix, u.flux, "light from the ground intercepted by the leaf, mean over the step");
+  const auto per_step = [&](const char* name, const char* what) {
+    return f.variable(name, {time}, {{"units", "1"}, {"long_name", what}});
+  };
+  par_sun_ = per_step("par_per_shortwave_sun", "W of PAR per W of the step's direct beam (Spitters et al. 1986)");
+  par_sky_ = per_step("par_per_shortwave_sky", "W of PAR per W of the step's diffuse sky light (Spitters et al. 1986)");
+  par_ground_ = per_step("par_per_shortwave_ground", "W of PAR per W of the step's ground light");
   irradiance_ = per_leaf(quantity_ == LightQuantity::kShortwave ? "irradiance_w_m2"
                          : quantity_ == LightQuantity::kPar     ? "par_irradiance_w_m2"
                                                                 : "ppfd_umol_m2_s",
@@ -109,6 +115,15 @@ void WeatherSeriesWriter::write(const WeatherChunk& c) {
   file_->write_rows(sky_, c.first, c.count, sky.data());
   file_->write_rows(ground_, c.first, c.count, ground.data());
   file_->write_rows(irradiance_, c.first, c.count, irradiance.data());
+  std::vector<double> fs, fk, fg;
+  for (const ParFactors& f : c.par) {
+    fs.push_back(f.sun);
+    fk.push_back(f.sky);
+    fg.push_back(f.ground);
+  }
+  file_->write_rows(par_sun_, c.first, c.count, fs.data());
+  file_->write_rows(par_sky_, c.first, c.count, fk.data());
+  file_->write_rows(par_ground_, c.first, c.count, fg.data());
 }
 
 void WeatherSeriesWriter::commit(const WeatherScore& score) {

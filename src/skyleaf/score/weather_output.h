@@ -3,7 +3,8 @@
 ///   OUT/<stem>.timeseries.nc   NetCDF-4, dimensions time × leaf: flux_sun_w, flux_sky_w,
 ///                              flux_ground_w and irradiance_w_m2 per leaf and step, with a
 ///                              CF time coordinate (the middle of each step) and its bounds,
-///                              GHI, DNI, DHI and the sun's place per step; xarray reads it.
+///                              GHI, DNI, DHI, the sun's place and the PAR factors per step;
+///                              xarray reads it.
 ///   OUT/<stem>.weather.csv     per leaf, the energies over the run (MJ) and the mean irradiance
 ///   OUT/<stem>.daily.csv       per local day and leaf: energy, PAR and DLI (weather_periods.h),
 ///                              and monthly.csv or yearly.csv with --every
@@ -36,7 +37,7 @@ class WeatherSeriesWriter {
   std::unique_ptr<NetcdfFile> file_;
   std::vector<double> leaf_area_m2_;
   LightQuantity quantity_;
-  int sun_, sky_, ground_, irradiance_, zenith_, azimuth_, state_;
+  int sun_, sky_, ground_, irradiance_, zenith_, azimuth_, state_, par_sun_, par_sky_, par_ground_;
 };
 
 /// OUT/<stem>.weather.csv: leaf_id,name,triangles,area_m2, the totals over the run in

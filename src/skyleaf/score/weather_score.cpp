@@ -18,6 +18,24 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+void add_chunk_energies(WeatherScore& out, const WeatherChunk& chunk, const std::vector<double>& seconds) {
+  const std::size_t leaves = out.energy_sun_j.size();
+  SKYLEAF_CHECK(chunk.par.size() == chunk.count && seconds.size() == chunk.count && out.par_sun_j.size() == leaves);
+  for (std::size_t s = 0; s < chunk.count; ++s) {
+    const double dt = seconds[s];
+    const ParFactors& f = chunk.par[s];
+    for (std::size_t l = 0; l < leaves; ++l) {
+      const std::size_t i = s * leaves + l;
+      out.energy_sun_j[l] += chunk.sun_w[i] * dt;
+      out.energy_sky_j[l] += chunk.sky_w[i] * dt;
+      out.energy_ground_j[l] += chunk.ground_w[i] * dt;
+      out.par_sun_j[l] += chunk.sun_w[i] * f.sun * dt;
+      out.par_sky_j[l] += chunk.sky_w[i] * f.sky * dt;
+      out.par_ground_j[l] += chunk.ground_w[i] * f.ground * dt;
+    }
+  }
+}
+
 std::vector<LeafFlux> receiving_leaves(const Mesh& mesh, const std::vector<uint8_t>& receiver) {
   FluxResult zero;
   zero.triangles.assign(mesh.triangle_count(), TriangleFlux{});
@@ -128,23 +146,15 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
       sky.face_moment_w_m2.clear();
       sky.face_moment_w_m2.shrink_to_fit();
     });
+    std::vector<double> seconds;
     for (std::size_t s = 0; s < count; ++s) {
       const WeatherStep& step = weather.steps[steps[first + s]];
       const StepSky& sky = out.skies[first + s];
-      const double dt = step.end.unix_seconds - step.start.unix_seconds;
-      const ParFactors f =
-          step_par_factors(step.dhi_w_m2, sky.sun_excitance_w_m2 * std::max(0.0, sky.sun.z), sky.sun_zenith_rad);
-      chunk.par.push_back(f);
-      for (std::size_t l = 0; l < leaves; ++l) {
-        const std::size_t i = s * leaves + l;
-        out.energy_sun_j[l] += chunk.sun_w[i] * dt;
-        out.energy_sky_j[l] += chunk.sky_w[i] * dt;
-        out.energy_ground_j[l] += chunk.ground_w[i] * dt;
-        out.par_sun_j[l] += chunk.sun_w[i] * f.sun * dt;
-        out.par_sky_j[l] += chunk.sky_w[i] * f.sky * dt;
-        out.par_ground_j[l] += chunk.ground_w[i] * f.ground * dt;
-      }
+      seconds.push_back(step.end.unix_seconds - step.start.unix_seconds);
+      chunk.par.push_back(
+          step_par_factors(step.dhi_w_m2, sky.sun_excitance_w_m2 * std::max(0.0, sky.sun.z), sky.sun_zenith_rad));
     }
+    add_chunk_energies(out, chunk, seconds);
     if (sink) sink(chunk);
   }
   return out;

@@ -51,6 +51,11 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
                            const WeatherSeries& weather, const std::vector<std::size_t>& steps,
                            const WeatherScoreOptions& options, const WeatherChunkSink& sink);
 
+/// Adds a chunk's steps to the run's per-leaf energies (shortwave and PAR), in step and
+/// leaf order, `seconds[s]` the length of the chunk's step s: how a run and a merge of
+/// its parts sum, so that the two agree to the last bit.
+void add_chunk_energies(WeatherScore& score, const WeatherChunk& chunk, const std::vector<double>& seconds);
+
 /// The receiving leaves (leaves with a receiver triangle) in leaf order, as the leaf
 /// table lists them: names, ids and areas; their flux fields are 0.
 std::vector<LeafFlux> receiving_leaves(const Mesh& mesh, const std::vector<uint8_t>& receiver);
