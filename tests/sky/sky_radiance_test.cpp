@@ -1,6 +1,10 @@
 #include "skyleaf/sky/sky_radiance.h"
 
+#include "skyleaf/sky/perez_sky.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace skyleaf {
 namespace {
@@ -22,6 +26,26 @@ TEST(SkyRadiance, TabulatedIndicatrixMatchesTheClosedForm) {
       }
     }
     EXPECT_LT(worst, 2e-7) << m.name() << " worst at gamma " << at;
+  }
+}
+
+TEST(SkyRadiance, OnDemandEntriesAreTheTablesOwnNumbers) {
+  // A weather step evaluates its sky at a few thousand nodes and builds no table: the
+  // two entries an evaluation needs are made as the table makes them, bit for bit.
+  PerezSky perez = perez_sky(180.0, 420.0, deg_to_rad(50.0), 1360.0);
+  SkyModel p{SkyKind::kPerez, 0};
+  p.perez = perez;
+  for (const SkyModel& m : {p, SkyModel{SkyKind::kCie, 12}, parse_sky_model("paper-clear")}) {
+    const Vec3 sun = direction_from_zenith_azimuth(deg_to_rad(50.0), 2.0);
+    const SkyRadiance filled(m, {SkyRadiance::term(m, sun, 1.0)}, SharpTable::kFilled);
+    const SkyRadiance on_demand(m, {SkyRadiance::term(m, sun, 1.0)}, SharpTable::kOnDemand);
+    for (int i = 0; i <= 20000; ++i) {
+      const double cg = -1.0 + 2.0 * std::pow(i / 20000.0, 0.5);
+      ASSERT_EQ(filled.indicatrix(cg), on_demand.indicatrix(cg)) << m.name() << " cos gamma " << cg;
+    }
+    const Vec3 d = direction_from_zenith_azimuth(0.7, 2.3);
+    EXPECT_EQ(filled.radiance(d), on_demand.radiance(d));
+    EXPECT_GT(filled.radiance(d), 0.0);
   }
 }
 

@@ -57,7 +57,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.energy_sky_j.assign(leaves, 0.0);
   out.energy_ground_j.assign(leaves, 0.0);
 
-  const SkyBasis basis = sky_basis(options.sky.faces);
+  const SkyBasis basis = sky_basis(options.sky.faces, options.sky.quadrature_sub_levels);
   out.skies.resize(steps.size());
 
   // The geometry against the p faces and the ground, once.

@@ -1,6 +1,7 @@
 #include "skyleaf/sky/sky_radiance.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace skyleaf {
 
@@ -11,9 +12,25 @@ namespace {
 constexpr int kTableSize = 8193;
 constexpr double kHalfSqrt2 = 0.70710678118654752;
 
+// γ at the tables' nodes, the same for every sky: 2·asin(u) on the first table and
+// π − 2·asin(v) on the second, made once rather than for each of a year's skies.
+const std::vector<double>& table_gamma() {
+  static const std::vector<double> gamma = [] {
+    std::vector<double> g(2 * kTableSize);
+    for (int i = 0; i < kTableSize; ++i) {
+      const double x = kHalfSqrt2 * static_cast<double>(i) / (kTableSize - 1);
+      g[static_cast<std::size_t>(i)] = 2.0 * std::asin(x);
+      g[static_cast<std::size_t>(kTableSize + i)] = kPi - 2.0 * std::asin(x);
+    }
+    return g;
+  }();
+  return gamma;
+}
+
 }  // namespace
 
-SkyRadiance::SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& terms) : model_(model) {
+SkyRadiance::SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& terms, SharpTable table)
+    : model_(model) {
   if (model.depends_on_sun()) {
     // Split f into its constant, its cos² term and the sharp exponential g.
     double d = -3.0, c = 10.0;
@@ -32,11 +49,13 @@ SkyRadiance::SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& term
       constant_ = 1.0 - c * std::exp(d * kHalfPi);
       cos2_ = k.e;
     }
-    sharp_.resize(2 * kTableSize);
-    for (int i = 0; i < kTableSize; ++i) {
-      const double x = kHalfSqrt2 * static_cast<double>(i) / (kTableSize - 1);
-      sharp_[static_cast<std::size_t>(i)] = c * std::exp(d * 2.0 * std::asin(x));
-      sharp_[static_cast<std::size_t>(kTableSize + i)] = c * std::exp(d * (kPi - 2.0 * std::asin(x)));
+    sharp_c_ = c;
+    sharp_d_ = d;
+    on_demand_ = table == SharpTable::kOnDemand;
+    if (!on_demand_) {
+      const std::vector<double>& gamma = table_gamma();
+      sharp_.resize(gamma.size());
+      for (std::size_t i = 0; i < gamma.size(); ++i) sharp_[i] = c * std::exp(d * gamma[i]);
     }
   }
   if (!model.depends_on_sun()) {
@@ -71,9 +90,18 @@ double SkyRadiance::indicatrix(double cos_gamma) const {
   const double x = std::sqrt(0.5 * (near ? 1.0 - cg : 1.0 + cg)) * ((kTableSize - 1) / kHalfSqrt2);
   const std::size_t i = std::min(static_cast<std::size_t>(x), static_cast<std::size_t>(kTableSize - 2));
   const double w = x - static_cast<double>(i);
-  const double* g = sharp_.data() + (near ? 0 : kTableSize);
+  const std::size_t j = i + (near ? 0 : kTableSize);
+  double g0, g1;
+  if (on_demand_) {
+    const double* gamma = table_gamma().data();
+    g0 = sharp_c_ * std::exp(sharp_d_ * gamma[j]);
+    g1 = sharp_c_ * std::exp(sharp_d_ * gamma[j + 1]);
+  } else {
+    g0 = sharp_[j];
+    g1 = sharp_[j + 1];
+  }
   // Held at 0 as SkyModel::indicatrix is: only a Perez fit ever goes below.
-  return std::max(0.0, constant_ + (1.0 - w) * g[i] + w * g[i + 1] + cos2_ * cg * cg);
+  return std::max(0.0, constant_ + (1.0 - w) * g0 + w * g1 + cos2_ * cg * cg);
 }
 
 }  // namespace skyleaf

@@ -16,12 +16,20 @@ struct SunTerm {
   double coefficient = 0.0;
 };
 
+/// How the sharp part of the indicatrix is held (see SkyRadiance::indicatrix): the
+/// same numbers either way.
+enum class SharpTable {
+  kFilled,    ///< all 16 386 entries made up front: for skies evaluated many times
+  kOnDemand,  ///< the two entries an evaluation needs, made by it: for a sky evaluated
+              ///< at fewer points than the table has (a weather step's face nodes)
+};
+
 class SkyRadiance {
  public:
   SkyRadiance() = default;
   /// `terms` with a zero coefficient are dropped; for a model without indicatrix the
   /// terms collapse into one, so evaluation costs O(1) instead of O(steps).
-  SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& terms);
+  SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& terms, SharpTable table = SharpTable::kFilled);
 
   /// Adds an instant: weight × scale × L/Lz of the model for that sun.
   static SunTerm term(const SkyModel& model, const Vec3& sun, double weight_times_scale);
@@ -46,7 +54,9 @@ class SkyRadiance {
   SkyModel model_;
   std::vector<SunTerm> terms_;
   double constant_ = 1.0, cos2_ = 0.0;  // k and e of the indicatrix
-  std::vector<double> sharp_;           // g on the two tables, see indicatrix()
+  double sharp_c_ = 0.0, sharp_d_ = 0.0;  // g = c·exp(d·γ)
+  bool on_demand_ = false;
+  std::vector<double> sharp_;           // g on the two tables, see indicatrix(); empty on demand
 };
 
 }  // namespace skyleaf

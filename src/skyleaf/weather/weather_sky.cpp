@@ -58,7 +58,11 @@ const char* step_sun_name(StepSun s) {
   return "?";
 }
 
-SkyBasis sky_basis(int faces) {
+int step_quadrature_sub_levels(int faces, int requested) {
+  return requested >= 0 ? requested : std::max(0, moment_sub_levels(faces) - 2);
+}
+
+SkyBasis sky_basis(int faces, int quadrature_sub_levels) {
   if (!is_valid_light_count(faces))
     throw InputError("--lights " + std::to_string(faces) + " is not a light count (4^k, 4 … 65536)");
   const SkyModel uniform = parse_sky_model("uniform");
@@ -73,6 +77,7 @@ SkyBasis sky_basis(int faces) {
     b.solid_angles_sr.push_back(l.solid_angle_sr);
     b.uniform_moment.push_back(l.excitance * l.direction);
   }
+  b.nodes = face_nodes(faces, step_quadrature_sub_levels(faces, quadrature_sub_levels));
   return b;
 }
 
@@ -116,19 +121,33 @@ StepSky weather_step_sky(const WeatherSeries& w, std::size_t i, const SkyBasis& 
   out.ground_excitance_w_m2 = o.albedo * (s.dhi_w_m2 + direct_horizontal);
   if (s.dhi_w_m2 <= 0.0) return out;
 
-  const int levels =
-      o.quadrature_sub_levels >= 0 ? o.quadrature_sub_levels : std::max(0, moment_sub_levels(basis.faces) - 2);
+  SKYLEAF_CHECK_MSG(basis.nodes.sub_levels == step_quadrature_sub_levels(basis.faces, o.quadrature_sub_levels),
+                    "the sky basis was made for other quadrature levels than the step skies ask for");
   double horizontal = 0.0;
   if (out.sun_state != StepSun::kBelow && o.model.kind != SkyKind::kUniform) {
-    out.face_moment_w_m2.assign(static_cast<std::size_t>(basis.faces), Vec3{0.0});
+    const bool check = o.check_every > 0 && i % o.check_every == 0;
     const SkyModel model = step_model(s, out, o.model, out.perez);
-    const SkyRadiance radiance(model, {SkyRadiance::term(model, out.sun, 1.0)});
-    for (const Light& l : sky_face_lights(radiance, basis.faces, ExcitanceRule::kMoment, levels)) {
-      out.face_moment_w_m2[static_cast<std::size_t>(l.id)] = l.excitance * l.direction;
-      horizontal += l.excitance * l.direction.z;
-    }
-    if (o.check_every > 0 && i % o.check_every == 0) {
-      const double exact = horizontal_integral([&](const Vec3& d) { return radiance.radiance(d); }, out.sun);
+    // The faces' few nodes need a few of the indicatrix table's entries; the check's
+    // many points, all of them.
+    const SkyRadiance radiance(model, {SkyRadiance::term(model, out.sun, 1.0)},
+                               check ? SharpTable::kFilled : SharpTable::kOnDemand);
+    // The basis' fixed nodes: the moment rule of sky_face_lights, without rebuilding
+    // the subdivision for every step.
+    face_moments(basis.nodes, radiance, out.face_moment_w_m2);
+    for (const Vec3& m : out.face_moment_w_m2) horizontal += m.z;
+    if (check) {
+      // Each ring of the reference rule shares one cos θ: its gradation (an exp) is
+      // taken once per ring, the same number radiance() would take at every node.
+      double ring_z = -1.0, ring_gradation = 0.0;
+      const auto with_ring_gradation = [&](const Vec3& d) {
+        if (d.z < 0.0) return 0.0;
+        if (d.z != ring_z) {
+          ring_z = d.z;
+          ring_gradation = model.gradation(d.z);
+        }
+        return radiance.radiance_with_gradation(d, ring_gradation);
+      };
+      const double exact = horizontal_integral(with_ring_gradation, out.sun);
       out.horizontal_error = exact > 0.0 ? (horizontal - exact) / exact : 0.0;
       out.checked = true;
     }

@@ -10,6 +10,7 @@
 /// distance from 1 is the step's quadrature error, reported.
 #include "skyleaf/sky/discretize.h"
 #include "skyleaf/sky/sky_model.h"
+#include "skyleaf/weather/face_nodes.h"
 #include "skyleaf/weather/weather_series.h"
 
 #include <optional>
@@ -25,10 +26,18 @@ struct SkyBasis {
   std::vector<double> solid_angles_sr;
   /// M_k of a uniform sky of radiance 1: the shape every isotropic step scales.
   std::vector<Vec3> uniform_moment;
+  /// The faces' quadrature nodes at the level of the step skies' moments.
+  FaceNodes nodes;
 };
 
-/// The basis of the p-face hemisphere (p = 4^k, 4 … 65536; InputError otherwise).
-SkyBasis sky_basis(int faces);
+/// The sub-levels of the step skies' moment quadrature: `requested` if ≥ 0, otherwise
+/// two fewer than a single sky's moment_sub_levels(p), at least 0 (WeatherSkyOptions).
+int step_quadrature_sub_levels(int faces, int requested);
+
+/// The basis of the p-face hemisphere (p = 4^k, 4 … 65536; InputError otherwise), its
+/// nodes at step_quadrature_sub_levels(p, quadrature_sub_levels): the steps it serves
+/// must ask for the same levels.
+SkyBasis sky_basis(int faces, int quadrature_sub_levels = -1);
 
 /// How a step whose sun is not up all of its interval is lit (docs/weather.md).
 enum class StepSun {
