@@ -51,7 +51,8 @@ void add_sky_flags(CLI::App& app, SkyFlags& f) {
       ->group(lights);
   app.add_option("--albedo", f.discretize.albedo, "ground albedo b in [0, 1] (default 0.2)")->group(lights);
   app.add_option("--sun-merge", f.discretize.sun_merge_deg,
-                 "sun positions closer than this merge into one light, degrees (default 0.25)")
+                 "sun positions closer than this merge into one light, degrees (default 0.25; with --weather, suns "
+                 "within it of an earlier step's are traced along that one, default 1)")
       ->group(lights);
 }
 

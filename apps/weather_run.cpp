@@ -4,6 +4,7 @@
 #include <skyleaf/core/error.h>
 #include <skyleaf/core/time_zone.h>
 #include <skyleaf/score/weather_daily.h>
+#include <skyleaf/score/sun_clusters.h>
 #include <skyleaf/score/weather_output.h>
 #include <skyleaf/weather/csv_weather.h>
 #include <skyleaf/weather/epw_reader.h>
@@ -74,7 +75,7 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
   for (const char* flag : {"--sky", "--pressure", "--temperature", "--at", "--steps",
                            "--time-rule", "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
                            "--aod500", "--water", "--ozone", "--excitance", "--ground", "--refine", "--tolerance",
-                           "--render", "--sun-merge"})
+                           "--render"})
     if (app.count(flag) > 0)
       throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
                        "and the irradiances (see docs/weather.md)");
@@ -86,6 +87,9 @@ void run_weather_score(const std::vector<std::string>& plants, const WeatherFlag
   options.sky.albedo = sky.discretize.albedo;
   const ScoreOptions score_options = resolve_score_flags(scoring);
   options.flux = score_options.flux;
+  // A weather run merges its suns at its own default unless told (docs/weather.md).
+  if (app.count("--sun-merge") > 0) options.sun_merge_deg = sky.discretize.sun_merge_deg;
+  (void)SunClusters(options.sun_merge_deg);  // validates the angle before any work
   sky_basis(options.sky.faces);  // validates p before any work
   check_output_directory(output);
   make_directories(output);

@@ -84,6 +84,10 @@ TEST(CliWeather, WritesTimeSeriesTotalsAndSummary) {
   EXPECT_EQ(j["sky"]["model"], "perez");
   EXPECT_EQ(j["window"]["steps"], 48);
   EXPECT_LT(j["sky"]["worst_horizontal_error"].get<double>(), 1e-4);
+  // Two days' suns: the second day's lie within the default 1° of the first's.
+  EXPECT_EQ(j["sun"]["merge_deg"].get<double>(), 1.0);
+  EXPECT_GT(j["sun"]["lit_steps"].get<int>(), 20);
+  EXPECT_LT(j["sun"]["clusters"].get<int>(), 0.75 * j["sun"]["lit_steps"].get<int>());
 }
 
 TEST(CliWeather, DailyLightIntegralOfAnUnshadedHorizontalLeaf) {
@@ -153,5 +157,8 @@ TEST(CliWeather, RefusesWhatTheWeatherFileGives) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("none.epw"), std::string::npos) << missing.err;
   EXPECT_EQ(test::run_cli({"score", plant, "--skip-missing", "-o", dir / "o"}).code, 2);
+  const auto merge = test::run_cli({"score", plant, "--weather", kChicago, "--sun-merge", "12", "-o", dir / "o"});
+  EXPECT_EQ(merge.code, 2);
+  EXPECT_NE(merge.err.find("--sun-merge 12"), std::string::npos) << merge.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
 }

@@ -171,6 +171,13 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
               {"note", "each step's sky-face moments are scaled so that their horizontal irradiance is the step's DHI; "
                        "the error is the faces' quadrature against the hemisphere integral, before that scaling, "
                        "worst over the checked steps"}};
+  std::size_t lit = 0;
+  for (const StepSky& s : score.skies) lit += s.sun_excitance_w_m2 > 0.0;
+  j["sun"] = {{"merge_deg", o.sun_merge_deg},
+              {"lit_steps", lit},
+              {"clusters", score.sun_directions},
+              {"note", "the lit steps' suns merged greedily in step order, each traced along its cluster's first sun "
+                       "and lit along its own: shadows move by at most merge_deg, unshaded planes are exact"}};
   j["energy_horizontal_mj_m2"] = {{"ghi_measured", ghi * 1e-6},
                                   {"dhi", dhi * 1e-6},
                                   {"direct_modelled", direct * 1e-6},

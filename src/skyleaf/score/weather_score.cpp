@@ -1,6 +1,7 @@
 #include "skyleaf/score/weather_score.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/score/sun_clusters.h"
 #include "skyleaf/trace/daylight_coefficients.h"
 
 #include <tbb/parallel_for.h>
@@ -68,6 +69,11 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.rays += sky_c.rays;
   out.coefficient_seconds = seconds_since(t0);
   const std::size_t p = basis.faces;
+  // The suns' coefficients, cluster-major (clusters × receiving leaves): kept for the
+  // run, since a later step may fall into any earlier cluster.
+  SunClusters clusters(options.sun_merge_deg);
+  std::vector<Vec3> sun_c;
+  std::size_t traced_suns = 0;
 
   for (std::size_t first = 0; first < steps.size(); first += options.chunk_steps) {
     const std::size_t count = std::min(options.chunk_steps, steps.size() - first);
@@ -88,18 +94,22 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
         out.worst_step = i;
       }
     out.sky_seconds += seconds_since(t0);
-    // The suns of the chunk, traced together.
+    // The chunk's suns into clusters, in step order; the new clusters traced together.
     t0 = std::chrono::steady_clock::now();
-    std::vector<Vec3> suns;
+    std::vector<Vec3> new_suns;
     std::vector<std::size_t> sun_of_step(count, SIZE_MAX);
     for (std::size_t s = 0; s < count; ++s)
       if (out.skies[first + s].sun_excitance_w_m2 > 0.0) {
-        sun_of_step[s] = suns.size();
-        suns.push_back(out.skies[first + s].sun);
+        sun_of_step[s] = clusters.assign(out.skies[first + s].sun);
+        if (sun_of_step[s] == traced_suns + new_suns.size()) new_suns.push_back(clusters.representative(sun_of_step[s]));
       }
-    DaylightCoefficients sun_c;
-    if (!suns.empty()) sun_c = daylight_coefficients(mesh, receiver, suns, *plant.scene, options.flux);
-    out.rays += sun_c.rays;
+    if (!new_suns.empty()) {
+      const DaylightCoefficients c = daylight_coefficients(mesh, receiver, new_suns, *plant.scene, options.flux);
+      out.rays += c.rays;
+      for (std::size_t k = 0; k < new_suns.size(); ++k)
+        for (std::size_t l = 0; l < leaves; ++l) sun_c.push_back(c.at(out.leaves[l].leaf, k));
+      traced_suns += new_suns.size();
+    }
     out.sun_seconds += seconds_since(t0);
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t s) {
       StepSky& sky = out.skies[first + s];
@@ -110,9 +120,9 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
           diffuse += glm::dot(sky.face_moment_w_m2[k], sky_c.at(leaf, k));
         chunk.sky_w[s * leaves + l] = std::max(0.0, diffuse);
         chunk.ground_w[s * leaves + l] = sky.ground_excitance_w_m2 * glm::dot(Vec3{0.0, 0.0, -1.0}, sky_c.at(leaf, p));
-        if (sun_of_step[s] != SIZE_MAX)
+        if (sun_of_step[s] != SIZE_MAX)  // along the step's own sun: see score_weather's note
           chunk.sun_w[s * leaves + l] =
-              sky.sun_excitance_w_m2 * glm::dot(sky.sun, sun_c.at(leaf, sun_of_step[s]));
+              sky.sun_excitance_w_m2 * std::max(0.0, glm::dot(sky.sun, sun_c[sun_of_step[s] * leaves + l]));
       }
       sky.face_moment_w_m2.clear();
       sky.face_moment_w_m2.shrink_to_fit();
@@ -128,6 +138,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     }
     if (sink) sink(chunk);
   }
+  out.sun_directions = clusters.size();
   return out;
 }
 

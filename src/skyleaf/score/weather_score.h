@@ -13,10 +13,17 @@
 
 namespace skyleaf {
 
+/// The default merge angle of a weather run's suns (docs/weather.md: what it costs on
+/// the bundled maize over the Chicago year against tracing every sun).
+inline constexpr double kWeatherSunMergeDeg = 1.0;
+
 struct WeatherScoreOptions {
   WeatherSkyOptions sky;
   FluxOptions flux;
   std::size_t chunk_steps = 256;  ///< steps whose suns are traced together
+  /// Suns within this angle of an earlier step's traced sun are traced along that one
+  /// (sun_clusters.h), degrees in [0, 10]; 0 traces every step's own sun.
+  double sun_merge_deg = kWeatherSunMergeDeg;
 };
 
 /// Per-leaf flux of a chunk of steps, W: index [s × leaves + l] for step s of the chunk
@@ -35,6 +42,7 @@ struct WeatherScore {
   std::vector<StepSky> skies;       ///< per step, with its face moments dropped after use
   double worst_horizontal_error = 0.0;  ///< |Σ M·z − DHI| / DHI before scaling, worst step
   std::size_t worst_step = 0;           ///< a position in `steps`
+  std::size_t sun_directions = 0;  ///< suns traced: the clusters of the lit steps' suns
   uint64_t rays = 0;
   double sky_seconds = 0.0, coefficient_seconds = 0.0, sun_seconds = 0.0;
 };
@@ -42,7 +50,9 @@ struct WeatherScore {
 /// Scores `plant` (its scene built) with `receiver` over `steps` of `weather`, handing
 /// each chunk of per-step leaf fluxes to `sink` in step order. Sky-face fluxes are
 /// held at ≥ 0 per leaf (the moment of a face can lean a hair behind a side that faces
-/// its fixed direction).
+/// its fixed direction). A step's sun flux is E_sun · max(0, C·s) with C the
+/// coefficient of its sun's cluster and s its own sun: an unshaded plane gets E_sun
+/// A max(0, n·s) exactly, and only shadows move, by at most the merge angle.
 WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t>& receiver,
                            const WeatherSeries& weather, const std::vector<std::size_t>& steps,
                            const WeatherScoreOptions& options, const WeatherChunkSink& sink);
