@@ -51,11 +51,11 @@ SkyRadiance::SkyRadiance(const SkyModel& model, const std::vector<SunTerm>& term
     }
     sharp_c_ = c;
     sharp_d_ = d;
+    gamma_ = table_gamma().data();
     on_demand_ = table == SharpTable::kOnDemand;
     if (!on_demand_) {
-      const std::vector<double>& gamma = table_gamma();
-      sharp_.resize(gamma.size());
-      for (std::size_t i = 0; i < gamma.size(); ++i) sharp_[i] = c * std::exp(d * gamma[i]);
+      sharp_.resize(table_gamma().size());
+      for (std::size_t i = 0; i < sharp_.size(); ++i) sharp_[i] = c * std::exp(d * gamma_[i]);
     }
   }
   if (!model.depends_on_sun()) {
@@ -93,9 +93,8 @@ double SkyRadiance::indicatrix(double cos_gamma) const {
   const std::size_t j = i + (near ? 0 : kTableSize);
   double g0, g1;
   if (on_demand_) {
-    const double* gamma = table_gamma().data();
-    g0 = sharp_c_ * std::exp(sharp_d_ * gamma[j]);
-    g1 = sharp_c_ * std::exp(sharp_d_ * gamma[j + 1]);
+    g0 = sharp_c_ * std::exp(sharp_d_ * gamma_[j]);
+    g1 = sharp_c_ * std::exp(sharp_d_ * gamma_[j + 1]);
   } else {
     g0 = sharp_[j];
     g1 = sharp_[j + 1];

@@ -55,6 +55,7 @@ class SkyRadiance {
   std::vector<SunTerm> terms_;
   double constant_ = 1.0, cos2_ = 0.0;  // k and e of the indicatrix
   double sharp_c_ = 0.0, sharp_d_ = 0.0;  // g = c·exp(d·γ)
+  const double* gamma_ = nullptr;         // γ at the tables' nodes, shared by all skies
   bool on_demand_ = false;
   std::vector<double> sharp_;           // g on the two tables, see indicatrix(); empty on demand
 };
