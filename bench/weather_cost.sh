@@ -2,8 +2,9 @@
 # The cost of a year of weather against today's one-day span (issue #11's target), side
 # by side in one run: the bundled maize at p = 256, `skyleaf score` on the default
 # clear-sky day (n = 100, sky computed inline) and `skyleaf score --weather` on the
-# Chicago TMY3 year (8 760 hourly Perez skies), alternating, REPS times each. Prints the
-# wall times, the phases of the weather run and the ratio of the medians.
+# Chicago TMY3 year (8 760 hourly Perez skies, suns merged at the weather default),
+# alternating, REPS times each. Prints the wall times, the phases of the weather run, the
+# suns it traced, the machine's load and the ratio of the medians.
 #   bash bench/weather_cost.sh SKYLEAF_BINARY OUT_DIR [REPS]
 set -euo pipefail
 skyleaf="$1"
@@ -24,5 +25,6 @@ d=$(median "${day[@]}")
 y=$(median "${year[@]}")
 echo "one-day span (n = 100, p = 256): ${day[*]} s; median $d s"
 echo "Chicago year (8760 steps, perez, p = 256): ${year[*]} s; median $y s"
-python3 -c "import json; j = json.load(open('$out/year/maize.weather.json')); print('year phases:', j['seconds'], 'rays', j['rays'])"
+python3 -c "import json; j = json.load(open('$out/year/maize.weather.json')); print('year phases:', j['seconds'], 'rays', j['rays'], 'suns traced', j['sun']['clusters'], 'of', j['sun']['lit_steps'], 'lit steps, merged within', j['sun']['merge_deg'], 'deg')"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "ratio year / day: $(echo "scale=2; $y / $d" | bc)"
