@@ -2,6 +2,7 @@
 
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
+#include <skyleaf/score/sun_clusters.h>
 
 #include <filesystem>
 #include <optional>
@@ -10,7 +11,7 @@ namespace skyleaf::cli {
 
 WeatherRequest resolve_weather_flags(const WeatherFlags& wf, const SkyFlags& sky, const ScoreOptions& scoring,
                                      const CLI::App& app) {
-  refuse_flags_weather_gives(app, {"--refine", "--tolerance", "--render", "--sun-merge"});
+  refuse_flags_weather_gives(app, {"--refine", "--tolerance", "--render"});
   WeatherRequest r;
   r.file = weather_file_request(wf, sky, app);
   r.from = window_flag(sky.from, sky.tz);
@@ -22,6 +23,9 @@ WeatherRequest resolve_weather_flags(const WeatherFlags& wf, const SkyFlags& sky
   r.options.quantity = parse_light_quantity(wf.quantity);
   r.every = parse_weather_period(wf.every);
   r.options.flux = scoring.flux;
+  // A weather run merges its suns at its own default unless told (docs/weather.md).
+  if (given(app, "--sun-merge")) r.options.sun_merge_deg = sky.discretize.sun_merge_deg;
+  (void)SunClusters(r.options.sun_merge_deg);  // validates the angle before any work
   ground_directions(sky_basis(r.options.sky.faces), r.options.sky.ground);  // validates p and the ground before any work
   return r;
 }

@@ -134,13 +134,15 @@ void expect_same_run(const std::string& merged, const std::string& one) {
   EXPECT_EQ(test::read_file(merged + ".daily.csv"), test::read_file(one + ".daily.csv"));
   EXPECT_EQ(test::netcdf_values(merged + ".timeseries.nc"), test::netcdf_values(one + ".timeseries.nc"));
   nlohmann::json m = weather_summary(merged + ".weather.json"), o = weather_summary(one + ".weather.json");
-  // Parts trace their own daylight coefficients (more rays), and add their beams up in
+  // Parts trace their own daylight coefficients and the suns of their own grid cells
+  // (more rays, more directions summed over the parts), and add their beams up in
   // another order.
   EXPECT_GT(m["rays"].get<double>(), o["rays"].get<double>());
   const double direct = o["energy_horizontal_mj_m2"]["direct_modelled"].get<double>();
   EXPECT_NEAR(m["energy_horizontal_mj_m2"]["direct_modelled"].get<double>(), direct, 1e-12 * direct);
   for (nlohmann::json* j : {&m, &o}) {
     j->erase("rays");
+    (*j)["sun"].erase("directions_traced");
     (*j)["energy_horizontal_mj_m2"].erase("direct_modelled");
   }
   EXPECT_EQ(m, o);

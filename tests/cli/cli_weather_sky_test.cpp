@@ -37,8 +37,8 @@ std::vector<double> column(const std::string& path, const std::string& name) {
 // time series, for one model.
 double worst_leaf(const test::TempDir& dir, const std::string& plant, const std::string& model) {
   const std::vector<std::string> window = {"--weather", kChicago, "--from", "1979-06-10T00:00Z", "--to",
-                                           "1979-06-17T00:00Z", "--model", model, "--lights", "64"};
-  std::vector<std::string> sky = {"sky", "--sun-merge", "0", "-o", dir / ("sky_" + model)};
+                                           "1979-06-17T00:00Z", "--model", model, "--lights", "64", "--sun-merge", "0"};
+  std::vector<std::string> sky = {"sky", "-o", dir / ("sky_" + model)};
   sky.insert(sky.end(), window.begin(), window.end());
   const auto s = test::run_cli(sky);
   EXPECT_EQ(s.code, 0) << s.err;

@@ -56,6 +56,9 @@ void require_same_run(const Part& first, const Part& p) {
     if (first.summary.value(key, json()) != p.summary.value(key, json()))
       throw InputError(p.where.prefix + ".weather.json: its " + key + " differs from that of " + first.where.prefix +
                        ".weather.json: not a part of the same run");
+  if (first.summary["sun"].value("merge_deg", json()) != p.summary["sun"].value("merge_deg", json()))
+    throw InputError(p.where.prefix + ".weather.json: its sun merge angle differs from that of " + first.where.prefix +
+                     ".weather.json: not a part of the same run");
   for (const char* key : {"model", "lights", "albedo", "ground", "check_every"})
     if (first.summary["sky"].value(key, json()) != p.summary["sky"].value(key, json()))
       throw InputError(p.where.prefix + ".weather.json: its sky " + key + " differs from that of " +
@@ -170,6 +173,11 @@ json joined_summary(const std::vector<Part>& parts, const WeatherSeries& w, cons
       j["energy_horizontal_mj_m2"][key] =
           j["energy_horizontal_mj_m2"][key].get<double>() + p["energy_horizontal_mj_m2"][key].get<double>();
     j["rays"] = j["rays"].get<uint64_t>() + p["rays"].get<uint64_t>();
+    // Lit steps add up; directions traced are summed over the parts (a cell two parts
+    // share is counted twice), as rays are.
+    if (j.contains("sun") && p.contains("sun"))
+      for (const char* key : {"lit_steps", "directions_traced"})
+        j["sun"][key] = j["sun"][key].get<std::size_t>() + p["sun"][key].get<std::size_t>();
     for (const auto& [key, seconds] : p["seconds"].items()) j["seconds"][key] = j["seconds"][key].get<double>() + seconds.get<double>();
   }
   const std::vector<double>& ghi = variable(joined, "ghi", file).doubles;

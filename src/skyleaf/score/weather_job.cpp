@@ -53,6 +53,7 @@ std::string weather_request_json(const WeatherRequest& r) {
   j["to"] = r.to ? format_utc_time(*r.to) : "";
   j["sky"] = {{"model", o.sky.model.name()}, {"lights", o.sky.faces}, {"albedo", o.sky.albedo},
               {"ground", ground_rule_name(o.sky.ground)}, {"check_every", o.sky.check_every}};
+  j["sun_merge_deg"] = o.sun_merge_deg;
   j["quantity"] = light_quantity_name(o.quantity);
   j["every"] = weather_period_name(r.every);
   j["flux"] = {{"samples", o.flux.samples},

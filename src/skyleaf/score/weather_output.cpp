@@ -1,5 +1,7 @@
 #include "skyleaf/score/weather_output.h"
 
+#include "skyleaf/score/sun_clusters.h"
+
 #include "skyleaf/weather/weather_year.h"
 
 #include "skyleaf/core/csv_format.h"
@@ -207,6 +209,17 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
               {"note", "each step's sky-face moments are scaled so that their horizontal irradiance is the step's DHI; "
                        "the error is the faces' quadrature against the hemisphere integral, before that scaling, "
                        "worst over the checked steps"}};
+  std::size_t lit = 0;
+  for (const StepSky& s : score.skies) lit += s.sun_excitance_w_m2 > 0.0;
+  const SunClusters grid(o.sun_merge_deg);
+  j["sun"] = {{"merge_deg", o.sun_merge_deg},
+              {"grid_faces", grid.grid_faces()},
+              {"cell_radius_deg", grid.cell_radius_deg()},
+              {"lit_steps", lit},
+              {"directions_traced", score.sun_directions},
+              {"note", "each lit step's sun traced along the centre of its cell of a fixed sky grid (the coarsest "
+                       "subdivision whose cells lie within merge_deg of their centre; none: every sun its own) and "
+                       "lit along its own: shadows move by at most cell_radius_deg, unshaded planes are exact"}};
   j["energy_horizontal_mj_m2"] = {{"ghi_measured", ghi * 1e-6},
                                   {"dhi", dhi * 1e-6},
                                   {"direct_modelled", direct * 1e-6},
