@@ -136,3 +136,5 @@ put("weather_csv", "ghi_only_crlf.csv", ("# GHI alone: the Erbs split\ntime,ghi\
 put("weather_csv", "ghi_dhi_quoted.csv", 'time,"ghi",dhi\n' + "".join(
     f"1979-06-16T{h:02d}:30:00-06:00,{g},{g // 2}\n" for h, g in [(9, 200), (10, 300), (11, 350)]))
 put("weather_csv", "dni_dhi_local.csv", "time,dni,dhi\n1979-06-16T12:00:00-06:00,500,120\n1979-06-16T13:00:00-06:00,480,130\n")
+put("weather_csv", "ghi_dew_point.csv", "time,ghi,dew_point_c\n" + "".join(
+    f"1979-06-16T{h:02d}:00:00-06:00,{g},{d}\n" for h, g, d in [(8, 100, 12.5), (9, 400, 13), (10, 520, ""), (11, 700, 14.1)]))
