@@ -8,6 +8,7 @@
 
 #include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
+#include <skyleaf/score/scene_score.h>
 #include <skyleaf/score/score_output.h>
 
 #include <chrono>
@@ -31,7 +32,23 @@ struct ScoreArgs {
   bool quiet = false;
   std::optional<double> tolerance_pct;
   WeatherFlags weather;
+  std::string scene;      ///< --scene FILE (docs/scene.md), in place of plant files
+  std::string instances;  ///< --instances LIST: the copies of the scene that receive
 };
+
+// --scene takes the place of the plant files; each mesh's frame is set in the scene file.
+void check_scene_flags(const ScoreArgs& a, const CLI::App& app) {
+  if (a.scene.empty()) {
+    if (a.plants.empty()) throw InputError("give plant files or --scene FILE");
+    if (!a.instances.empty()) throw InputError("--instances selects copies of a scene: it needs --scene FILE");
+    return;
+  }
+  if (!a.plants.empty()) throw InputError("--scene FILE replaces the plant files: give one or the other");
+  if (!a.weather.file.empty()) throw InputError("--scene with --weather is not supported yet (docs/scene.md)");
+  for (const char* flag : {"--up", "--unit", "--north-deg"})
+    if (app.count(flag) > 0)
+      throw InputError(std::string(flag) + " does not go with --scene: set up and unit per mesh in the scene file");
+}
 
 // --tolerance: the error model (error_model.h) picks p, m and n for each plant, so the
 // flags it sets may not be given and the sky cannot come from a directory.
@@ -86,6 +103,7 @@ void print_choice(std::ostream& out, const std::string& plant, const Discretizat
 }
 
 void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {
+  check_scene_flags(a, app);
   if (!a.weather.file.empty()) {
     require_plant_files(a.plants);
     if (!a.sky_dir.empty()) throw InputError("--sky does not go with --weather: the weather file gives the sky");
@@ -93,11 +111,13 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     return;
   }
   refuse_weather_only_flags(app);
-  const ScoreOptions options = resolve_score_flags(a.scoring);
+  ScoreOptions options = resolve_score_flags(a.scoring);
+  options.instances = a.instances;
   if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);
   const PictureFormat format = choose_picture_format(a.format, a.render ? *a.render : "");
   require_plant_files(a.plants);
+  const std::vector<std::string> inputs = a.scene.empty() ? a.plants : std::vector<std::string>{a.scene};
   if (a.render && !a.render->empty() && a.plants.size() > 1)
     throw InputError("--render PATH names one picture; with several plants give --render alone (OUT/<stem>.png)");
 
@@ -107,17 +127,18 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
   else fixed_sky = sky_from_flags(a.sky_dir, a.sky, app);
   check_output_directory(a.output);  // before the scoring, which may take hours
 
-  for (const std::string& plant : a.plants) {
+  for (const std::string& plant : inputs) {
     Progress progress(err, a.quiet, std::filesystem::path(plant).filename().string());
     const FluxProgress on_progress = [&](std::size_t d, std::size_t t) { progress(d, t); };
     ScoreOptions plant_options = options;
     const SkySource* sky = fixed_sky ? &*fixed_sky : nullptr;
     PlantScore score;
     if (!tolerance_skies) {
-      score = score_plant(plant, *sky, options, on_progress);
+      score = a.scene.empty() ? score_plant(plant, *sky, options, on_progress)
+                              : score_scene(plant, *sky, options, on_progress);
     } else {
-      PreparedPlant prepared = load_plant(plant, options.load);
-      const std::vector<uint8_t> receiver = select_receivers(prepared.mesh, options.receivers);
+      PreparedPlant prepared = a.scene.empty() ? load_plant(plant, options.load) : load_scene_plant(plant);
+      const std::vector<uint8_t> receiver = plant_receivers(prepared, options);
       const DiscretizationChoice c = tolerance_skies->choose(prepared.mesh, receiver);
       plant_options.flux.samples = c.samples;
       plant_options.choice = c;
@@ -155,7 +176,10 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
 void add_score_command(CLI::App& app, Command& command) {
   auto args = std::make_shared<ScoreArgs>();
   CLI::App* sub = app.add_subcommand("score", "score plants: per-triangle and per-leaf light under a sky");
-  sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)")->required();
+  sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)");
+  sub->add_option("--scene", args->scene, "a scene of many meshes and instances, .json or .csv (docs/scene.md)");
+  sub->add_option("--instances", args->instances, "scene copies that receive, 0-based: e.g. 3-5,8 (default all)")
+      ->group("Scoring");
   sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
   add_sky_flags(*sub, args->sky);
   add_weather_flags(*sub, args->weather);

@@ -13,7 +13,8 @@ set(SKYLEAF_READER_SOURCES
   mesh/mesh.cpp mesh/mesh_io.cpp mesh/obj_reader.cpp mesh/ply_reader.cpp mesh/mesh_leaves.cpp
   core/utc_time.cpp core/text_file.cpp weather/epw_reader.cpp
   core/csv_reader.cpp core/time_zone.cpp sky/solar_position.cpp sky/clear_sky.cpp
-  weather/decomposition.cpp weather/csv_weather.cpp)
+  weather/decomposition.cpp weather/csv_weather.cpp
+  scene/scene_description.cpp scene/scene_json.cpp scene/scene_csv.cpp scene/instance_table.cpp)
 list(TRANSFORM SKYLEAF_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/skyleaf/)
 
 add_library(skyleaf_readers_fuzz STATIC ${SKYLEAF_READER_SOURCES})
@@ -22,9 +23,10 @@ target_compile_definitions(skyleaf_readers_fuzz PUBLIC GLM_FORCE_XYZW_ONLY)
 # Any UB aborts (no recover), so libFuzzer records it as a crash.
 target_compile_options(skyleaf_readers_fuzz PUBLIC -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer-no-link,${SKYLEAF_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
-target_link_libraries(skyleaf_readers_fuzz PUBLIC glm::glm date::date date::date-tz PRIVATE skyleaf_warnings)
+target_link_libraries(skyleaf_readers_fuzz PUBLIC glm::glm date::date date::date-tz
+  PRIVATE skyleaf_warnings nlohmann_json::nlohmann_json)
 
-foreach(target obj ply lights epw weather_csv)
+foreach(target obj ply lights epw weather_csv scene instances)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE skyleaf_readers_fuzz skyleaf_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,${SKYLEAF_FUZZ_SANITIZERS})

@@ -138,3 +138,16 @@ put("weather_csv", "ghi_dhi_quoted.csv", 'time,"ghi",dhi\n' + "".join(
 put("weather_csv", "dni_dhi_local.csv", "time,dni,dhi\n1979-06-16T12:00:00-06:00,500,120\n1979-06-16T13:00:00-06:00,480,130\n")
 put("weather_csv", "ghi_dew_point.csv", "time,ghi,dew_point_c\n" + "".join(
     f"1979-06-16T{h:02d}:00:00-06:00,{g},{d}\n" for h, g, d in [(8, 100, 12.5), (9, 400, 13), (10, 520, ""), (11, 700, 14.1)]))
+# ------------------------------------------------------------------ scenes
+put("scene", "two_files.json",
+    '{"meshes": [{"path": "foliage.obj", "role": "receiver", "unit": "cm", "up": "y",\n'
+    '  "transform": {"translate": [1, 2, 0], "rotate_z_deg": 30, "scale": 0.5}, "instances": "rows.csv"},\n'
+    ' {"path": "trunk.obj", "name": "trunk", "role": "occluder"}]}\n')
+put("scene", "rows.csv", "# a plant in two files\npath,role,unit,x,y,z,rotate_z_deg,scale,instances\n"
+    "foliage.obj,receiver,,1,2,3,90,2,\ntrunk.obj,occluder,mm,,,,,,rows.csv\n")
+put("scene", "minimal.json", '{"meshes": [{"path": "maize.obj"}]}')
+put("scene", "short_rows.csv", "path\nmaize.obj\n")
+put("instances", "field.csv", "x,y\n" + "".join(f"{0.75 * i},{0.2 * j}\n" for i in range(3) for j in range(3)))
+put("instances", "all_columns_crlf.csv", "rot_deg,z,y,x\r\n45,0.1,2,3\r\n-90,0,-1.5,0\r\n")
+put("instances", "one_row.csv", "x,y,z\n0,0,0\n")
+put("instances", "quoted_comment.csv", '# orchard\n"x","y",z\n1,2,0\n')

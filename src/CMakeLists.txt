@@ -31,7 +31,7 @@ function(skyleaf_layer name)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyleaf/${name})
 endfunction()
 
-foreach(layer core mesh report sky weather trace score batch study)
+foreach(layer core mesh report sky weather scene trace score batch study)
   add_subdirectory(skyleaf/${layer})
 endforeach()
 

@@ -4,6 +4,7 @@
 // source tree itself, so moving a file or adding a layer needs no edit here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -78,7 +79,7 @@ std::vector<fs::path> sources_of(const fs::path& folder) {
 
 TEST(Architecture, EveryLayerHasAReadmeAndATarget) {
   const auto folders = layer_folders();
-  ASSERT_GE(folders.size(), 8u);
+  ASSERT_GE(folders.size(), 10u);
   for (const fs::path& folder : folders) {
     EXPECT_TRUE(fs::exists(folder / "README.md")) << folder << " has no README.md";
     EXPECT_TRUE(fs::exists(folder / "CMakeLists.txt")) << folder << " has no CMakeLists.txt";
@@ -140,4 +141,31 @@ TEST(Architecture, EachThirdPartyLibraryBehindOneFile) {
         if (std::regex_search(read_text(file), re)) found.insert(file.lexically_relative(kSource).generic_string());
     EXPECT_EQ(found, owners) << "files including " << pattern;
   }
+}
+
+namespace {
+// The order of the layers in src/CMakeLists.txt's foreach, the order of docs/architecture.md.
+std::vector<std::string> layer_order() {
+  const std::string text = read_text(kSource.parent_path() / "CMakeLists.txt");
+  std::smatch m;
+  std::regex_search(text, m, std::regex(R"(foreach\(layer ([\w ]+)\))"));
+  std::vector<std::string> out;
+  std::istringstream words(m[1].str());
+  for (std::string w; words >> w;) out.push_back(w);
+  return out;
+}
+}  // namespace
+
+// The scene layer sits between mesh and trace: it needs meshes only, and score (not
+// trace) links it today.
+TEST(Architecture, SceneSitsBetweenMeshAndTrace) {
+  const std::vector<std::string> order = layer_order();
+  const auto at = [&](const std::string& l) { return std::find(order.begin(), order.end(), l) - order.begin(); };
+  ASSERT_LT(at("scene"), static_cast<long>(order.size()));
+  EXPECT_LT(at("mesh"), at("scene"));
+  EXPECT_LT(at("scene"), at("trace"));
+  const auto deps = direct_dependencies();
+  EXPECT_EQ(deps.at("scene"), (std::set<std::string>{"mesh"}));
+  EXPECT_TRUE(reachable(deps, "score").count("scene"));
+  EXPECT_FALSE(reachable(deps, "scene").count("sky"));
 }

@@ -5,9 +5,11 @@
 // other exception is a failure.
 #include "../../fuzz/lights_check.h"
 #include "../../fuzz/mesh_check.h"
+#include "../../fuzz/scene_check.h"
 #include "../../fuzz/weather_check.h"
 #include "skyleaf/weather/csv_weather.h"
 #include "skyleaf/core/error.h"
+#include "skyleaf/core/text_file.h"
 #include "skyleaf/sky/lights_io.h"
 #include "skyleaf/mesh/mesh_io.h"
 #include "test_util.h"
@@ -58,6 +60,15 @@ bool expect_clean(const std::string& path, const std::function<std::string()>& c
 bool clean(const std::string& target, const std::string& path) {
   if (target == "lights")
     return expect_clean(path, [&] { return fuzz::lights_inconsistency(read_lights_csv(path), path); });
+  // Scenes and instance tables as their fuzz targets read them: the text alone.
+  if (target == "scene")
+    return expect_clean(path, [&] {
+      const std::string text = read_text_file(path, "the scene file");
+      return fuzz::scene_inconsistency(fs::path(path).extension() == ".json" ? parse_scene_json(text, path, "base")
+                                                                            : parse_scene_csv(text, path, "base"));
+    });
+  if (target == "instances")
+    return expect_clean(path, [&] { return fuzz::instances_inconsistency(read_instance_table(path)); });
   if (target == "epw") return expect_clean(path, [&] { return fuzz::weather_inconsistency(read_epw(path)); });
   if (target == "weather_csv")
     return expect_clean(path, [&] {
@@ -74,7 +85,7 @@ bool clean(const std::string& target, const std::string& path) {
 
 TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
   std::size_t files = 0;
-  for (const char* target : {"obj", "ply", "lights", "epw", "weather_csv"})
+  for (const char* target : {"obj", "ply", "lights", "epw", "weather_csv", "scene", "instances"})
     for (const std::string& path : files_in(kRegressions / target)) {
       const bool accepted = clean(target, path);
       // A file named reject_* was once accepted or crashed where it must be refused.
@@ -89,7 +100,7 @@ TEST(FuzzRegressions, KeptCrashersAreRefusedCleanlyOrLoad) {
 TEST(FuzzRegressions, EverySeedIsAcceptedAsValid) {
   // The seeds are valid files by construction (fuzz/make_corpus.py): a seed the readers
   // refuse means a reader or a seed changed.
-  for (const char* target : {"obj", "ply", "lights", "epw", "weather_csv"}) {
+  for (const char* target : {"obj", "ply", "lights", "epw", "weather_csv", "scene", "instances"}) {
     const auto seeds = files_in(kSeeds / target);
     EXPECT_GE(seeds.size(), 4u) << target;
     for (const std::string& path : seeds) EXPECT_TRUE(clean(target, path)) << path << " was refused";

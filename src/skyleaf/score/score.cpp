@@ -86,6 +86,7 @@ PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> recei
   s.seconds.load = p.load_seconds;
   s.seconds.bvh = p.bvh_seconds;
   s.visibility = p.scene->name();
+  s.layout = p.layout;
 
   auto t0 = std::chrono::steady_clock::now();
   s.flux = options.refine ? compute_adaptive_flux(p.mesh, s.receiver, sky.lights, faces, *p.scene, options.flux,
@@ -110,6 +111,7 @@ PlantScore trace_plant(const PreparedPlant& p, const std::vector<uint8_t>& recei
 
 PlantScore score_plant(const std::string& path, const SkySource& sky, const ScoreOptions& options,
                        const FluxProgress& progress) {
+  if (!options.instances.empty()) throw InputError("--instances selects copies of a scene: it needs --scene FILE");
   PreparedPlant p = load_plant(path, options.load);
   // Receivers are checked before the BVH is built, so a bad pattern fails fast.
   std::vector<uint8_t> receiver = select_receivers(p.mesh, options.receivers);

@@ -6,6 +6,7 @@
 #include "skyleaf/trace/leaf_flux.h"
 #include "skyleaf/score/leaf_table.h"
 #include "skyleaf/mesh/mesh_io.h"
+#include "skyleaf/scene/scene.h"
 #include "skyleaf/sky/sky_source.h"
 #include "skyleaf/trace/visibility.h"
 
@@ -22,6 +23,8 @@ struct ScoreOptions {
   /// ECMAScript regular expression a leaf's whole name must match to receive; empty:
   /// every leaf. The others still cast shadows.
   std::string receivers;
+  /// Scenes only: the instances that receive ("3-5,8", instance_selection.h); empty: all.
+  std::string instances;
   /// Set: the sky is refined per receiver (adaptive_flux.h) instead of traced at its
   /// fixed p; the sky needs p ≥ 64.
   std::optional<RefineOptions> refine;
@@ -43,6 +46,8 @@ struct PlantScore {
   PhaseSeconds seconds;
   std::string visibility;          ///< the back end's name
   std::size_t receiver_triangles = 0;
+  /// Set for a scene (scene_score.h): the mesh and instance of every triangle and leaf.
+  std::shared_ptr<const SceneLayout> layout;
 };
 
 /// Per-triangle receiver flags from a leaf-name pattern. Throws InputError for an
@@ -63,6 +68,8 @@ struct PreparedPlant {
   MeshLoadReport report;
   std::unique_ptr<EmbreeScene> scene;  ///< null until build_scene
   double load_seconds = 0.0, bvh_seconds = 0.0;
+  /// Set for a scene (scene_score.h): the mesh and instance of every triangle and leaf.
+  std::shared_ptr<const SceneLayout> layout;
 };
 
 /// Loads the mesh (load_mesh). Throws InputError for bad input, IoError when unreadable.

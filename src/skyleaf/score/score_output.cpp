@@ -17,6 +17,30 @@
 namespace skyleaf {
 namespace {
 
+// A scene's leaf table leads with where each row's leaf stands: its mesh and instance.
+std::string scene_cells(const PlantScore& s, uint32_t leaf) {
+  if (!s.layout) return "";
+  const ScenePart& part = s.layout->parts[s.layout->leaf_part[leaf]];
+  return csv_text(s.layout->meshes[part.mesh].name) + ',' + std::to_string(part.instance) + ',';
+}
+
+// The scene's meshes in the summary: each file's faces once, and its copies.
+nlohmann::ordered_json scene_summary(const SceneLayout& layout) {
+  nlohmann::ordered_json meshes = nlohmann::ordered_json::array();
+  for (const SceneMeshInfo& m : layout.meshes)
+    meshes.push_back({{"path", m.path},
+                      {"name", m.name},
+                      {"role", m.role == SceneRole::kReceiver ? "receiver" : "occluder"},
+                      {"instances", m.instances},
+                      {"instance_table", m.instances_path},
+                      {"faces_in_file", m.report.faces_in_file},
+                      {"faces_scored", m.report.faces_scored},
+                      {"faces_skipped", m.report.skipped_degenerate},
+                      {"triangles_per_copy", m.report.triangles}});
+  return {{"file", layout.scene_path}, {"parts", layout.parts.size()}, {"meshes", meshes},
+          {"build", "flattened (every copy's triangles in one BVH; docs/scene.md)"}};
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::vector<double>>> face_properties(const PlantScore& s) {
@@ -35,9 +59,21 @@ std::vector<std::pair<std::string, std::vector<double>>> face_properties(const P
     back[t] = f.back_w;
     rec[t] = s.receiver[t];
   }
-  return {{"flux_w", flux},       {"irradiance_w_m2", irr}, {"sunlit_fraction", lit},
-          {"flux_sun_w", sun},    {"flux_sky_w", sky},      {"flux_ground_w", ground},
-          {"flux_front_w", front}, {"flux_back_w", back},   {"receiver", rec}};
+  std::vector<std::pair<std::string, std::vector<double>>> props = {
+      {"flux_w", flux},       {"irradiance_w_m2", irr}, {"sunlit_fraction", lit},
+      {"flux_sun_w", sun},    {"flux_sky_w", sky},      {"flux_ground_w", ground},
+      {"flux_front_w", front}, {"flux_back_w", back},   {"receiver", rec}};
+  if (s.layout) {  // a scene: which mesh (index into the summary's scene.meshes) and copy
+    std::vector<double> mesh(n), instance(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      const ScenePart& part = s.layout->parts[s.layout->triangle_part[t]];
+      mesh[t] = part.mesh;
+      instance[t] = part.instance;
+    }
+    props.push_back({"scene_mesh", mesh});
+    props.push_back({"instance", instance});
+  }
+  return props;
 }
 
 std::string leaves_csv(const PlantScore& s, const SkySource& sky) {
@@ -49,11 +85,11 @@ std::string leaves_csv(const PlantScore& s, const SkySource& sky) {
   os << "# flux in W over the whole leaf; irradiance = flux / one-sided leaf area (area_m2; half the triangle area "
         "for a closed-shell leaf)\n";
   const bool energy = sky.span_seconds > 0.0 && !sky.relative;
-  os << "leaf_id,name,triangles,area_m2,flux_w,irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,"
+  os << (s.layout ? "mesh,instance," : "") << "leaf_id,name,triangles,area_m2,flux_w,irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,"
         "flux_back_w,sunlit_fraction,closed_shell"
      << (energy ? ",energy_j" : "") << "\n";
   for (const LeafFlux& l : s.leaves) {
-    os << leaf_output_id(s.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << l.triangles << ',' << csv_number(l.leaf_area_m2) << ','
+    os << scene_cells(s, l.leaf) << leaf_output_id(s.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << l.triangles << ',' << csv_number(l.leaf_area_m2) << ','
        << csv_number(l.flux_w) << ',' << csv_number(l.irradiance_w_m2) << ',' << csv_number(l.flux_sun_w) << ',' << csv_number(l.flux_sky_w) << ','
        << csv_number(l.flux_ground_w) << ',' << csv_number(l.flux_front_w) << ',' << csv_number(l.flux_back_w) << ','
        << csv_number(l.sunlit_fraction) << ',' << (l.closed_shell ? 1 : 0);
@@ -117,6 +153,10 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                       {"diffuse_fraction", c.share.diffuse_fraction},
                       {"rays_per_triangle_model", c.rays_per_triangle},
                       {"model", "docs/speed_accuracy.md#error-model (discretization only; the ground light is not in it)"}};
+  }
+  if (s.layout) {
+    j["scene"] = scene_summary(*s.layout);
+    j["inputs"]["instances"] = options.instances.empty() ? std::string("(all instances)") : options.instances;
   }
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   j["seconds"] = {{"load", s.seconds.load},

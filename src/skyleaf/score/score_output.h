@@ -13,12 +13,14 @@ namespace skyleaf {
 
 /// The per-face properties written to the PLY, by name, one value per triangle:
 /// flux_w, irradiance_w_m2, sunlit_fraction, flux_sun_w, flux_sky_w, flux_ground_w,
-/// flux_front_w, flux_back_w, receiver (1/0). Non-receivers hold 0.
+/// flux_front_w, flux_back_w, receiver (1/0), and for a scene scene_mesh (index into the
+/// summary's scene.meshes) and instance. Non-receivers hold 0.
 std::vector<std::pair<std::string, std::vector<double>>> face_properties(const PlantScore& score);
 
 /// The leaves table text. Columns: leaf_id,name,triangles,area_m2,flux_w,
 /// irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,flux_back_w,
-/// sunlit_fraction,closed_shell[,energy_j]; energy over the span when it is known.
+/// sunlit_fraction,closed_shell[,energy_j]; energy over the span when it is known. A
+/// scene's table leads with mesh,instance (the entry's name, the 0-based copy).
 /// In relative mode a comment line says the units are relative to Lz.
 std::string leaves_csv(const PlantScore& score, const SkySource& sky);
 

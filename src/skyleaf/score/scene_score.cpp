@@ -1,0 +1,41 @@
+#include "skyleaf/score/scene_score.h"
+
+#include "skyleaf/core/error.h"
+#include "skyleaf/scene/instance_selection.h"
+
+#include <chrono>
+
+namespace skyleaf {
+
+PreparedPlant load_scene_plant(const std::string& scene_path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoadedScene loaded = load_scene(scene_path);
+  PreparedPlant p;
+  p.plant_path = scene_path;
+  p.mesh = std::move(loaded.mesh);
+  p.report = std::move(loaded.report);
+  p.layout = std::make_shared<const SceneLayout>(std::move(loaded.layout));
+  p.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return p;
+}
+
+std::vector<uint8_t> plant_receivers(const PreparedPlant& plant, const ScoreOptions& options) {
+  std::vector<uint8_t> receiver = select_receivers(plant.mesh, options.receivers);
+  if (!options.instances.empty() && !plant.layout)
+    throw InputError("--instances selects copies of a scene: it needs --scene FILE");
+  if (plant.layout) select_instances(*plant.layout, options.instances, receiver);
+  bool any = false;
+  for (uint8_t r : receiver) any |= r != 0;
+  if (!any) throw InputError(plant.plant_path + ": no receiver triangle (occluders never receive; see --receivers)");
+  return receiver;
+}
+
+PlantScore score_scene(const std::string& scene_path, const SkySource& sky, const ScoreOptions& options,
+                       const FluxProgress& progress) {
+  PreparedPlant p = load_scene_plant(scene_path);
+  const std::vector<uint8_t> receiver = plant_receivers(p, options);  // before the BVH: fails fast
+  build_scene(p);
+  return trace_plant(p, receiver, sky, options, progress);
+}
+
+}  // namespace skyleaf
