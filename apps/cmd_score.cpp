@@ -89,6 +89,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
   if (!a.weather.file.empty()) {
     require_plant_files(a.plants);
     if (!a.sky_dir.empty()) throw InputError("--sky does not go with --weather: the weather file gives the sky");
+    if (a.scoring.periodic) throw InputError("--periodic does not go with --weather yet: score a fixed sky (--sky or sky flags)");
     run_weather_score(a.plants, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
     return;
   }
@@ -123,7 +124,7 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
       plant_options.choice = c;
       if (!a.quiet) print_choice(out, plant, c);
       sky = &tolerance_skies->sky(c);
-      build_scene(prepared);
+      build_scene(prepared, plant_options.periodic);
       score = trace_plant(prepared, receiver, *sky, plant_options, on_progress);
     }
     ScoreOutputOptions o;
@@ -161,6 +162,7 @@ void add_score_command(CLI::App& app, Command& command) {
   add_weather_flags(*sub, args->weather);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-out)");
   add_score_flags(*sub, args->scoring);
+  add_periodic_flags(*sub, args->scoring);
   const std::string picture = "Picture";
   sub->add_option("--render", args->render,
                   "write a false-colour picture by irradiance (no value: OUT/<stem>.png, or .svg/.pdf by --format)")

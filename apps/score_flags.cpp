@@ -1,6 +1,7 @@
 #include "score_flags.h"
 
 #include <skyleaf/core/error.h>
+#include <skyleaf/trace/periodic_tile.h>
 #include <skyleaf/trace/triangle_samples.h>
 
 #include <cmath>
@@ -23,6 +24,14 @@ void add_score_flags(CLI::App& app, ScoreFlags& f) {
       ->group(mesh);
 }
 
+void add_periodic_flags(CLI::App& app, ScoreFlags& f) {
+  const std::string scoring = "Scoring";
+  app.add_flag("--periodic", f.periodic, "score the plant as one tile of an infinite field (docs/canopy.md)")
+      ->group(scoring);
+  app.add_option("--plot", f.plot, "the periodic tile's size X,Y in metres (default the mesh's x/y bounds)")
+      ->group(scoring);
+}
+
 ScoreOptions resolve_score_flags(const ScoreFlags& f) {
   ScoreOptions o;
   if (f.up != "z" && f.up != "y") throw InputError("--up '" + f.up + "' must be z or y");
@@ -42,6 +51,11 @@ ScoreOptions resolve_score_flags(const ScoreFlags& f) {
       throw InputError("--refine " + std::to_string(*f.refine) + " must be a relative tolerance in [0, 1], e.g. 0.01");
     o.refine = RefineOptions{};
     o.refine->tolerance = *f.refine;
+  }
+  if (f.plot && !f.periodic) throw InputError("--plot X,Y sizes the tile of --periodic: give --periodic too");
+  if (f.periodic) {
+    o.periodic = PeriodicOptions{};
+    if (f.plot) o.periodic->plot = parse_plot_size(*f.plot);
   }
   return o;
 }

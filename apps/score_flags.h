@@ -19,10 +19,15 @@ struct ScoreFlags {
   std::string unit = "m";
   double north_deg = 0.0;
   std::optional<double> refine;  ///< --refine TOL: the adaptive sky
+  bool periodic = false;         ///< --periodic: one tile of an infinite field
+  std::optional<std::string> plot;  ///< --plot X,Y (m), with --periodic
 };
 
 /// Registers the flags on `app` (groups "Scoring" and "Mesh"), bound to `flags`.
 void add_score_flags(CLI::App& app, ScoreFlags& flags);
+
+/// Registers --periodic and --plot (`skyleaf score` only, without --weather).
+void add_periodic_flags(CLI::App& app, ScoreFlags& flags);
 
 /// The library's options from the flags. Throws InputError naming a bad flag.
 ScoreOptions resolve_score_flags(const ScoreFlags& flags);

@@ -54,9 +54,11 @@ PreparedPlant load_plant(const std::string& path, const MeshLoadOptions& options
   return p;
 }
 
-void build_scene(PreparedPlant& p) {
+void build_scene(PreparedPlant& p, const std::optional<PeriodicOptions>& periodic) {
   const auto t0 = std::chrono::steady_clock::now();
-  p.scene = std::make_unique<EmbreeScene>(p.mesh);
+  EmbreeSceneOptions scene_options;
+  if (periodic) scene_options.periodic = make_periodic_tile(mesh_bounds(p.mesh), periodic->plot);
+  p.scene = std::make_unique<EmbreeScene>(p.mesh, scene_options);
   p.bvh_seconds = seconds_since(t0);
 }
 
@@ -87,11 +89,14 @@ PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> recei
   s.seconds.bvh = p.bvh_seconds;
   s.visibility = p.scene->name();
 
+  if (const PeriodicTile* tile = p.scene->periodic_tile()) s.periodic_tile = *tile;
+  const uint64_t segments_before = p.scene->periodic_segments();
   auto t0 = std::chrono::steady_clock::now();
   s.flux = options.refine ? compute_adaptive_flux(p.mesh, s.receiver, sky.lights, faces, *p.scene, options.flux,
                                                   *options.refine, nullptr, progress)
                           : compute_flux(p.mesh, s.receiver, sky.lights, *p.scene, options.flux, progress);
   s.seconds.trace = seconds_since(t0);
+  s.periodic_segments = p.scene->periodic_segments() - segments_before;
 
   t0 = std::chrono::steady_clock::now();
   s.leaves = leaf_fluxes(p.mesh, s.flux, s.receiver);
@@ -114,7 +119,7 @@ PlantScore score_plant(const std::string& path, const SkySource& sky, const Scor
   // Receivers are checked before the BVH is built, so a bad pattern fails fast.
   std::vector<uint8_t> receiver = select_receivers(p.mesh, options.receivers);
   check_refine(options, sky);  // before the BVH, like the receivers
-  build_scene(p);
+  build_scene(p, options.periodic);
   PlantScore s = trace_without_mesh(p, std::move(receiver), sky, options, progress);
   s.mesh = std::move(p.mesh);  // the scene holds its own copy of the vertices
   return s;

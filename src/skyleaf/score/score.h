@@ -16,6 +16,11 @@
 
 namespace skyleaf {
 
+/// --periodic: the plant is one tile of an infinite field (trace/periodic_tile.h).
+struct PeriodicOptions {
+  std::optional<PlotSize> plot;  ///< empty: the mesh's x/y bounds
+};
+
 struct ScoreOptions {
   MeshLoadOptions load;
   FluxOptions flux;
@@ -27,6 +32,8 @@ struct ScoreOptions {
   std::optional<RefineOptions> refine;
   /// The (p, m, n) `--tolerance` chose (error_model.h), reported in the summary.
   std::optional<DiscretizationChoice> choice;
+  /// Set: score the plant as one tile of a periodic field.
+  std::optional<PeriodicOptions> periodic;
 };
 
 struct PhaseSeconds {
@@ -43,6 +50,10 @@ struct PlantScore {
   PhaseSeconds seconds;
   std::string visibility;          ///< the back end's name
   std::size_t receiver_triangles = 0;
+  /// Set for a periodic run: the tile, and the segments its rays cast (one per column
+  /// crossed; `flux.rays` without the wraps).
+  std::optional<PeriodicTile> periodic_tile;
+  uint64_t periodic_segments = 0;
 };
 
 /// Per-triangle receiver flags from a leaf-name pattern. Throws InputError for an
@@ -68,8 +79,10 @@ struct PreparedPlant {
 /// Loads the mesh (load_mesh). Throws InputError for bad input, IoError when unreadable.
 PreparedPlant load_plant(const std::string& path, const MeshLoadOptions& options);
 
-/// Builds the Embree scene of every triangle of `plant`. Throws IoError if Embree fails.
-void build_scene(PreparedPlant& plant);
+/// Builds the Embree scene of every triangle of `plant` (with `periodic`, as a tile of
+/// a periodic field). Throws InputError for a plot the mesh does not fit
+/// (make_periodic_tile), IoError if Embree fails.
+void build_scene(PreparedPlant& plant, const std::optional<PeriodicOptions>& periodic = {});
 
 /// Scores a prepared plant (its scene built) under `sky` with receivers `receiver`
 /// (select_receivers of the same mesh). The result holds a copy of the mesh; the

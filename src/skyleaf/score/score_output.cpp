@@ -81,6 +81,13 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                  {"ray_offset_m", s.flux.ray_offset_m},
                  {"visibility", s.visibility}};
   if (options.refine) j["inputs"]["refine_tolerance"] = options.refine->tolerance;
+  if (s.periodic_tile) {
+    const PeriodicTile& t = *s.periodic_tile;
+    j["periodic"] = {{"plot_x_m", t.plot_x_m},     {"plot_y_m", t.plot_y_m},   {"centre_x_m", t.centre_x_m},
+                     {"centre_y_m", t.centre_y_m}, {"z_top_m", t.z_top_m},     {"z_bottom_m", t.z_bottom_m},
+                     {"segments", s.periodic_segments},
+                     {"segments_per_ray", s.flux.rays > 0 ? static_cast<double>(s.periodic_segments) / static_cast<double>(s.flux.rays) : 0.0}};
+  }
   j["units"] = sky.relative ? json{{"flux", "Lz sr m2 (relative to the zenith radiance Lz = 1)"},
                                    {"irradiance", "Lz sr (relative)"}}
                             : json{{"flux", "W"}, {"irradiance", "W m-2"}, {"energy", "J"}};

@@ -261,7 +261,7 @@ FluxResult compute_adaptive_flux(const Mesh& mesh, const std::vector<uint8_t>& r
   local_stats.sun_ground_rays = result.rays;
 
   const FluxReceivers r = gather_flux_receivers(mesh, receiver, options.samples);
-  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m);
+  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m, visibility);
   SKYLEAF_CHECK(geometry.offset_m == result.ray_offset_m);
   const Walk walk(r, hierarchy, visibility, options, refine, geometry, result);
 

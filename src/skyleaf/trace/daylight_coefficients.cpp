@@ -20,7 +20,7 @@ DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<u
   SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
   const int m = options.samples;
   const FluxReceivers r = gather_flux_receivers(mesh, receiver, m);
-  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m);
+  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m, visibility);
   DaylightCoefficients c;
   c.leaves = mesh.leaves.size();
   c.directions = directions.size();

@@ -48,4 +48,10 @@ ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_
   return g;
 }
 
+ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_m, const VisibilityQuery& visibility) {
+  ShadowRayGeometry g = shadow_ray_geometry(mesh, requested_offset_m);
+  if (!visibility.bounded()) g.t_far_m = std::numeric_limits<double>::infinity();
+  return g;
+}
+
 }  // namespace skyleaf

@@ -3,6 +3,7 @@
 /// (leaf_flux.h, adaptive_flux.h): one definition, so a fixed-p and an adaptive pass
 /// cast bit-identical rays toward the same light.
 #include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/visibility_query.h"
 
 #include <cstdint>
 #include <vector>
@@ -32,5 +33,9 @@ struct ShadowRayGeometry {
 /// 1e-6 × the scene's bounding radius (FluxOptions::ray_offset_m), but at least
 /// 64 double ulps of the farthest coordinate (a tiny scene far from the origin).
 ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_m);
+
+/// The same for rays cast into `visibility`: an unbounded scene (a periodic tile) has
+/// occluders past any sphere, so its segments reach to infinity.
+ShadowRayGeometry shadow_ray_geometry(const Mesh& mesh, double requested_offset_m, const VisibilityQuery& visibility);
 
 }  // namespace skyleaf

@@ -24,7 +24,7 @@ FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, 
   SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
   const int m = options.samples;
   const FluxReceivers r = gather_flux_receivers(mesh, receiver, m);
-  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m);
+  const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m, visibility);
   const double offset = geometry.offset_m;
   const double t_far = geometry.t_far_m;
 

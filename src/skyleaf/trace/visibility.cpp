@@ -12,6 +12,7 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
@@ -166,6 +167,75 @@ void occluded_stream(RTCScene scene, const RayBatch& b, bool coherent) {
   }
 }
 
+/// A periodic tile's rays: each ray walks the columns it crosses (TileWalk); all rays
+/// of a block still unblocked cast their current column's segment in one rtcOccluded1M
+/// call, shifted back into the centre tile, and move on. A ray ends blocked, or free
+/// once it leaves the slab. Segments overlap their neighbours by a hair at each wall,
+/// harmless for an any-hit query (every triangle in the scene is one of the field's).
+uint64_t occluded_periodic(RTCScene scene, const PeriodicTile& tile, const Vec3* origins, std::size_t count,
+                           const Vec3& direction, double t_far, const Vec3& shift, uint8_t* out) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  const float dir[3] = {static_cast<float>(direction.x), static_cast<float>(direction.y),
+                        static_cast<float>(direction.z)};
+  const double overlap_t = wall_overlap_m(tile) / glm::length(direction);
+  RTCRay rays[kStreamBlock];
+  std::vector<TileWalk> walks;
+  std::vector<std::size_t> live;
+  uint64_t segments = 0;
+  for (std::size_t first = 0; first < count; first += kStreamBlock) {
+    const std::size_t m = std::min(kStreamBlock, count - first);
+    walks.clear();
+    live.clear();
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = first + k;
+      walks.emplace_back(tile, origins[i], direction, t_far);
+      out[i] = 0;
+      if (!walks.back().active()) continue;
+      if (tile_cell_count(tile, origins[i], direction, t_far) > kMaxTileCells) {
+        out[i] = 1;  // near the horizon: it runs through the canopy for a million tiles
+        continue;
+      }
+      live.push_back(k);
+    }
+    while (!live.empty()) {
+      for (std::size_t r = 0; r < live.size(); ++r) {
+        const TileWalk& w = walks[live[r]];
+        const Vec3 o = origins[first + live[r]] -
+                       Vec3{static_cast<double>(w.cell_x()) * tile.plot_x_m, static_cast<double>(w.cell_y()) * tile.plot_y_m, 0.0} -
+                       shift;
+        RTCRay& ray = rays[r];
+        ray.org_x = static_cast<float>(o.x);
+        ray.org_y = static_cast<float>(o.y);
+        ray.org_z = static_cast<float>(o.z);
+        // The first column starts at the origin exactly, as for an unwrapped ray.
+        ray.tnear = w.t_enter() > 0.0 ? static_cast<float>(std::max(0.0, w.t_enter() - overlap_t)) : 0.0f;
+        ray.dir_x = dir[0];
+        ray.dir_y = dir[1];
+        ray.dir_z = dir[2];
+        ray.time = 0.0f;
+        const double t_exit = w.t_exit() + overlap_t;
+        ray.tfar = t_exit > static_cast<double>(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::infinity()
+                                                                                   : static_cast<float>(t_exit);
+        ray.mask = 0xFFFFFFFFu;
+        ray.id = static_cast<unsigned>(r);
+        ray.flags = 0;
+      }
+      rtcOccluded1M(scene, &context, rays, static_cast<unsigned>(live.size()), sizeof(RTCRay));
+      segments += live.size();
+      std::size_t kept = 0;
+      for (std::size_t r = 0; r < live.size(); ++r) {
+        const std::size_t k = live[r];
+        if (is_occluded(rays[r].tfar)) out[first + k] = 1;
+        else if (walks[k].next()) live[kept++] = k;
+      }
+      live.resize(kept);
+    }
+  }
+  return segments;
+}
+
 }  // namespace
 
 const char* occlusion_mode_name(OcclusionMode mode) {
@@ -188,6 +258,9 @@ struct EmbreeScene::Impl {
   Vec3 shift{0.0};
   double build_seconds = 0.0;
   std::size_t memory_after_build = 0;
+  std::optional<PeriodicTile> periodic;
+  std::size_t neighbour_triangles = 0;
+  std::atomic<uint64_t> periodic_segments{0};
 
   // Written by Embree's callbacks, possibly from its build threads.
   std::atomic<int64_t> bytes{0};
@@ -259,6 +332,16 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : 
                         mesh.triangle_count() <= std::numeric_limits<unsigned>::max(),
                     "Embree indexes vertices and triangles with 32 bits");
   s.shift = mesh_bounds(mesh).centre();
+  s.periodic = options.periodic;
+  // The neighbours' parts, as unshared corners: a few percent of the mesh for a plant
+  // that reaches a little over its tile's edge.
+  const std::vector<Vec3> extra =
+      s.periodic ? neighbour_parts(mesh, *s.periodic, 10.0 * wall_overlap_m(*s.periodic)) : std::vector<Vec3>{};
+  s.neighbour_triangles = extra.size() / 3;
+  const std::size_t vertex_count = mesh.positions.size() + extra.size();
+  const std::size_t triangle_count = mesh.triangle_count() + s.neighbour_triangles;
+  SKYLEAF_CHECK_MSG(vertex_count <= std::numeric_limits<unsigned>::max(),
+                    "Embree indexes vertices with 32 bits");
 
   s.device = rtcNewDevice(nullptr);
   if (s.device == nullptr) {
@@ -280,9 +363,9 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : 
   rtcSetGeometryBuildQuality(geometry, to_embree(options.quality));
   // Embree-owned buffers: Embree pads them as its SIMD loads need.
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), mesh.positions.size()));
+                                                               3 * sizeof(float), vertex_count));
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(unsigned), mesh.triangle_count()));
+                                                                 3 * sizeof(unsigned), triangle_count));
   if (vertices == nullptr || indices == nullptr) {
     rtcReleaseGeometry(geometry);
     s.throw_if_failed("buffer allocation");
@@ -296,6 +379,14 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : 
   }
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     for (int c = 0; c < 3; ++c) indices[3 * t + static_cast<std::size_t>(c)] = mesh.triangles[t][static_cast<std::size_t>(c)];
+  }
+  for (std::size_t e = 0; e < extra.size(); ++e) {
+    const Vec3 p = extra[e] - s.shift;
+    const std::size_t v = mesh.positions.size() + e;
+    vertices[3 * v + 0] = static_cast<float>(p.x);
+    vertices[3 * v + 1] = static_cast<float>(p.y);
+    vertices[3 * v + 2] = static_cast<float>(p.z);
+    indices[3 * mesh.triangle_count() + e] = static_cast<unsigned>(v);
   }
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(s.scene, geometry);
@@ -337,6 +428,11 @@ void EmbreeScene::occluded(const Vec3* origins, std::size_t count, const Vec3& d
                        out_occluded};
 
   const DenormalsAreZeroScope denormals_are_zero;
+  if (s.periodic) {
+    s.periodic_segments += occluded_periodic(s.scene, *s.periodic, origins, count, direction, t_far, s.shift, out_occluded);
+    s.throw_if_failed("occlusion query");
+    return;
+  }
   switch (s.mode) {
     case OcclusionMode::kSingle: occluded_single(s.scene, batch); break;
     case OcclusionMode::kPacket4: occluded_packets<4, RTCRay4, rtcOccluded4>(s.scene, batch); break;
@@ -349,6 +445,7 @@ void EmbreeScene::occluded(const Vec3* origins, std::size_t count, const Vec3& d
 }
 
 const char* EmbreeScene::name() const {
+  if (periodic_tile() != nullptr) return "embree/periodic";
   switch (mode()) {
     case OcclusionMode::kSingle: return "embree/single";
     case OcclusionMode::kPacket4: return "embree/packet4";
@@ -387,6 +484,19 @@ std::size_t EmbreeScene::memory_bytes() const {
 RTCSceneTy* EmbreeScene::embree_scene() const {
   SKYLEAF_CHECK(impl_ != nullptr);
   return impl_->scene;
+}
+bool EmbreeScene::bounded() const { return periodic_tile() == nullptr; }
+const PeriodicTile* EmbreeScene::periodic_tile() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->periodic ? &*impl_->periodic : nullptr;
+}
+std::size_t EmbreeScene::neighbour_triangle_count() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->neighbour_triangles;
+}
+uint64_t EmbreeScene::periodic_segments() const {
+  SKYLEAF_CHECK(impl_ != nullptr);
+  return impl_->periodic_segments.load();
 }
 std::size_t EmbreeScene::peak_memory_bytes() const {
   SKYLEAF_CHECK(impl_ != nullptr);

@@ -3,10 +3,12 @@
 /// batched shadow-ray (occlusion) queries. Embree itself stays inside visibility.cpp;
 /// this header only names the options and the RAII owner.
 #include "skyleaf/mesh/mesh.h"
+#include "skyleaf/trace/periodic_tile.h"
 #include "skyleaf/trace/visibility_query.h"
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 
 struct RTCSceneTy;  // Embree's opaque scene (RTCScene is RTCSceneTy*)
 
@@ -50,6 +52,11 @@ struct EmbreeSceneOptions {
   /// are closed and only rare exact vertex hits leak (a known Embree 3 limitation). Off
   /// by default because it costs ~25 % of the ray rate for that one-in-a-million effect.
   bool robust = false;
+  /// Set: the mesh is one tile of an infinite field (periodic_tile.h). The scene then
+  /// also holds the parts of the 8 neighbouring copies that reach into the tile, and a
+  /// ray is traced column by column (shifted back into the tile) until it leaves the
+  /// canopy's slab or is blocked. Every ray is cast with rtcOccluded1M (mode ignored).
+  std::optional<PeriodicTile> periodic;
 };
 
 /// RAII owner of an Embree device and a committed scene holding all triangles of a
@@ -83,8 +90,17 @@ class EmbreeScene final : public VisibilityQuery {
   /// hits with t > tnear), tfar = t_far rounded to float, mask = all bits, time = 0.
   void occluded(const Vec3* origins, std::size_t count, const Vec3& direction, double t_far,
                 uint8_t* out_occluded) const override;
-  /// "embree/<mode name>".
+  /// "embree/<mode name>", or "embree/periodic".
   const char* name() const override;
+  /// False for a periodic tile.
+  bool bounded() const override;
+  /// The tile, or null for a scene of the mesh alone.
+  const PeriodicTile* periodic_tile() const;
+  /// Triangles of neighbouring copies added for a periodic tile (0 otherwise).
+  std::size_t neighbour_triangle_count() const;
+  /// Segments (one per column visited) cast by periodic queries so far: the cost of
+  /// the wraps, against one per ray without them.
+  uint64_t periodic_segments() const;
 
   /// Not thread-safe with respect to concurrent occluded() calls.
   void set_mode(OcclusionMode mode);

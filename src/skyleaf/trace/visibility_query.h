@@ -41,6 +41,11 @@ class VisibilityQuery {
   virtual void occluded(const Vec3* origins, std::size_t count, const Vec3& direction,
                         double t_far, uint8_t* out_occluded) const = 0;
 
+  /// False for an unbounded scene (a periodic tile standing for an infinite field):
+  /// occluders then lie beyond any bounding sphere, so a caller tracing toward a light
+  /// at infinity must pass t_far = +infinity, not the sphere's diameter.
+  virtual bool bounded() const { return true; }
+
   /// Short name for logs and benchmarks, e.g. "embree/stream" or "brute_force".
   virtual const char* name() const = 0;
 };
