@@ -140,6 +140,21 @@ TEST(PeriodicScene, HorizontalRaysAreBlockedAndAnEmptySlabIsNot) {
   EXPECT_EQ(out, 0);
 }
 
+TEST(PeriodicTile, SegmentsSpanABlockOfTilesWithinTheTriangleBudget) {
+  // The maize's 0.2 m × 0.75 m tile, 1.79 m high: half the height is 4.5 and 1.2 tiles.
+  PeriodicTile tile = tile_0_75_by_0_2(1.79);
+  std::swap(tile.plot_x_m, tile.plot_y_m);
+  const TileBlock maize = segment_block(tile, 15068);
+  EXPECT_EQ(maize.copies_x, 5);
+  EXPECT_EQ(maize.copies_y, 3);
+  const TileBlock big = segment_block(tile, 1000000);
+  EXPECT_EQ(big.copies_x * big.copies_y, 1) << "2 M triangles at most";
+  const PeriodicTile b = block_tile(tile, maize);
+  EXPECT_DOUBLE_EQ(b.plot_x_m, 1.0);
+  EXPECT_DOUBLE_EQ(b.plot_y_m, 2.25);
+  EXPECT_EQ(b.centre_x_m, tile.centre_x_m);
+}
+
 TEST(PeriodicTile, BadPlotsAreInputErrors) {
   Bounds b;
   b.lo = {-0.1, -0.8, 0.0};

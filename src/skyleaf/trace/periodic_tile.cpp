@@ -178,6 +178,29 @@ Mesh explicit_field(const Mesh& mesh, const PeriodicTile& tile, int rings_x, int
   return field;
 }
 
+TileBlock segment_block(const PeriodicTile& tile, std::size_t triangles) {
+  constexpr int kMaxCopiesPerAxis = 5;
+  constexpr std::size_t kMaxTriangles = 2000000;
+  const double half_height_m = 0.5 * (tile.z_top_m - tile.z_bottom_m);
+  const auto odd_at_least = [&](double tiles) {
+    int n = 1;
+    while (n < kMaxCopiesPerAxis && n < tiles) n += 2;
+    return n;
+  };
+  TileBlock b{odd_at_least(half_height_m / tile.plot_x_m), odd_at_least(half_height_m / tile.plot_y_m)};
+  // Shrink the larger side first until the block fits the triangle budget.
+  while (static_cast<std::size_t>(b.copies_x * b.copies_y) * triangles > kMaxTriangles && b.copies_x * b.copies_y > 1)
+    (b.copies_x >= b.copies_y ? b.copies_x : b.copies_y) -= 2;
+  return b;
+}
+
+PeriodicTile block_tile(const PeriodicTile& tile, const TileBlock& block) {
+  PeriodicTile t = tile;
+  t.plot_x_m *= block.copies_x;
+  t.plot_y_m *= block.copies_y;
+  return t;
+}
+
 double wall_overlap_m(const PeriodicTile& tile) { return 1e-6 * std::max(tile.plot_x_m, tile.plot_y_m); }
 
 uint64_t tile_cell_count(const PeriodicTile& tile, const Vec3& o, const Vec3& d, double t_far) {

@@ -91,6 +91,20 @@ double wall_overlap_m(const PeriodicTile& tile);
 /// do not receive). The tests and the benchmark check the periodic scene against it.
 Mesh explicit_field(const Mesh& mesh, const PeriodicTile& tile, int rings_x, int rings_y);
 
+/// How many tiles (odd, per axis) one traced segment spans. A low sun crosses a narrow
+/// tile many times, and each crossing is one more Embree query; the scene can instead
+/// hold a block of copies (the field has their period too) so a segment spans several
+/// tiles: about half the canopy's height per side, at most 5 tiles per axis, and at
+/// most 2 M triangles in all (memory grows with the block: copies_x × copies_y × the
+/// mesh).
+struct TileBlock {
+  int copies_x = 1, copies_y = 1;
+};
+TileBlock segment_block(const PeriodicTile& tile, std::size_t triangles);
+
+/// The tile of a block: the same centre and slab, plot sizes × the copies.
+PeriodicTile block_tile(const PeriodicTile& tile, const TileBlock& block);
+
 /// A ray that needs more columns than this is taken as blocked: it runs more than a
 /// million tiles through the canopy's slab (a horizontal ray never leaves it at all).
 constexpr uint64_t kMaxTileCells = uint64_t{1} << 20;

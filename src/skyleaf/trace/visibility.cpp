@@ -258,7 +258,8 @@ struct EmbreeScene::Impl {
   Vec3 shift{0.0};
   double build_seconds = 0.0;
   std::size_t memory_after_build = 0;
-  std::optional<PeriodicTile> periodic;
+  std::optional<PeriodicTile> periodic;  // the tile asked for
+  PeriodicTile walk_tile;                 // the block of tiles a segment spans
   std::size_t neighbour_triangles = 0;
   std::atomic<uint64_t> periodic_segments{0};
 
@@ -332,14 +333,26 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : 
                         mesh.triangle_count() <= std::numeric_limits<unsigned>::max(),
                     "Embree indexes vertices and triangles with 32 bits");
   s.shift = mesh_bounds(mesh).centre();
-  s.periodic = options.periodic;
+  // A periodic tile is traced as a block of copies of it (segment_block): the field
+  // has the block's period too, and a segment then crosses several tiles at once.
+  Mesh block_mesh;
+  const Mesh* geometry = &mesh;
+  if (options.periodic) {
+    const TileBlock block = segment_block(*options.periodic, mesh.triangle_count());
+    s.periodic = options.periodic;
+    s.walk_tile = block_tile(*options.periodic, block);
+    if (block.copies_x * block.copies_y > 1) {
+      block_mesh = explicit_field(mesh, *options.periodic, block.copies_x / 2, block.copies_y / 2);
+      geometry = &block_mesh;
+    }
+  }
   // The neighbours' parts, as unshared corners: a few percent of the mesh for a plant
   // that reaches a little over its tile's edge.
   const std::vector<Vec3> extra =
-      s.periodic ? neighbour_parts(mesh, *s.periodic, 10.0 * wall_overlap_m(*s.periodic)) : std::vector<Vec3>{};
-  s.neighbour_triangles = extra.size() / 3;
-  const std::size_t vertex_count = mesh.positions.size() + extra.size();
-  const std::size_t triangle_count = mesh.triangle_count() + s.neighbour_triangles;
+      s.periodic ? neighbour_parts(*geometry, s.walk_tile, 10.0 * wall_overlap_m(s.walk_tile)) : std::vector<Vec3>{};
+  s.neighbour_triangles = geometry->triangle_count() - mesh.triangle_count() + extra.size() / 3;
+  const std::size_t vertex_count = geometry->positions.size() + extra.size();
+  const std::size_t triangle_count = geometry->triangle_count() + extra.size() / 3;
   SKYLEAF_CHECK_MSG(vertex_count <= std::numeric_limits<unsigned>::max(),
                     "Embree indexes vertices with 32 bits");
 
@@ -358,39 +371,39 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const EmbreeSceneOptions& options) : 
   rtcSetSceneFlags(s.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   rtcSetSceneBuildQuality(s.scene, to_embree(options.quality));
 
-  RTCGeometry geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  RTCGeometry triangles = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   // Embree reads the geometry's quality only for the two-level BVH of a LOW scene.
-  rtcSetGeometryBuildQuality(geometry, to_embree(options.quality));
+  rtcSetGeometryBuildQuality(triangles, to_embree(options.quality));
   // Embree-owned buffers: Embree pads them as its SIMD loads need.
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(triangles, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                                3 * sizeof(float), vertex_count));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(triangles, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                  3 * sizeof(unsigned), triangle_count));
   if (vertices == nullptr || indices == nullptr) {
-    rtcReleaseGeometry(geometry);
+    rtcReleaseGeometry(triangles);
     s.throw_if_failed("buffer allocation");
     throw IoError("Embree could not allocate the geometry buffers");
   }
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    const Vec3 p = mesh.positions[v] - s.shift;
+  for (std::size_t v = 0; v < geometry->positions.size(); ++v) {
+    const Vec3 p = geometry->positions[v] - s.shift;
     vertices[3 * v + 0] = static_cast<float>(p.x);
     vertices[3 * v + 1] = static_cast<float>(p.y);
     vertices[3 * v + 2] = static_cast<float>(p.z);
   }
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    for (int c = 0; c < 3; ++c) indices[3 * t + static_cast<std::size_t>(c)] = mesh.triangles[t][static_cast<std::size_t>(c)];
+  for (std::size_t t = 0; t < geometry->triangle_count(); ++t) {
+    for (int c = 0; c < 3; ++c) indices[3 * t + static_cast<std::size_t>(c)] = geometry->triangles[t][static_cast<std::size_t>(c)];
   }
   for (std::size_t e = 0; e < extra.size(); ++e) {
     const Vec3 p = extra[e] - s.shift;
-    const std::size_t v = mesh.positions.size() + e;
+    const std::size_t v = geometry->positions.size() + e;
     vertices[3 * v + 0] = static_cast<float>(p.x);
     vertices[3 * v + 1] = static_cast<float>(p.y);
     vertices[3 * v + 2] = static_cast<float>(p.z);
-    indices[3 * mesh.triangle_count() + e] = static_cast<unsigned>(v);
+    indices[3 * geometry->triangle_count() + e] = static_cast<unsigned>(v);
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(s.scene, geometry);
-  rtcReleaseGeometry(geometry);  // the scene keeps its own reference
+  rtcCommitGeometry(triangles);
+  rtcAttachGeometry(s.scene, triangles);
+  rtcReleaseGeometry(triangles);  // the scene keeps its own reference
   s.throw_if_failed("geometry setup");
 
   const auto start = std::chrono::steady_clock::now();
@@ -429,7 +442,7 @@ void EmbreeScene::occluded(const Vec3* origins, std::size_t count, const Vec3& d
 
   const DenormalsAreZeroScope denormals_are_zero;
   if (s.periodic) {
-    s.periodic_segments += occluded_periodic(s.scene, *s.periodic, origins, count, direction, t_far, s.shift, out_occluded);
+    s.periodic_segments += occluded_periodic(s.scene, s.walk_tile, origins, count, direction, t_far, s.shift, out_occluded);
     s.throw_if_failed("occlusion query");
     return;
   }
