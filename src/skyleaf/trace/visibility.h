@@ -53,9 +53,10 @@ struct EmbreeSceneOptions {
   /// by default because it costs ~25 % of the ray rate for that one-in-a-million effect.
   bool robust = false;
   /// Set: the mesh is one tile of an infinite field (periodic_tile.h). The scene then
-  /// also holds the parts of the 8 neighbouring copies that reach into the tile, and a
-  /// ray is traced column by column (shifted back into the tile) until it leaves the
-  /// canopy's slab or is blocked. Every ray is cast with rtcOccluded1M (mode ignored).
+  /// holds a block of copies of the tile (segment_block: a segment spans several tiles)
+  /// and the parts of the 8 neighbouring blocks that reach into it, and a ray is traced
+  /// column by column (shifted back into the block) until it leaves the canopy's slab
+  /// or is blocked. Every ray is cast with rtcOccluded1M (mode ignored).
   std::optional<PeriodicTile> periodic;
 };
 
@@ -94,9 +95,10 @@ class EmbreeScene final : public VisibilityQuery {
   const char* name() const override;
   /// False for a periodic tile.
   bool bounded() const override;
-  /// The tile, or null for a scene of the mesh alone.
+  /// The tile asked for, or null for a scene of the mesh alone.
   const PeriodicTile* periodic_tile() const;
-  /// Triangles of neighbouring copies added for a periodic tile (0 otherwise).
+  /// Triangles beyond the mesh's own for a periodic tile (the block's other copies and
+  /// the neighbours' parts; 0 otherwise).
   std::size_t neighbour_triangle_count() const;
   /// Segments (one per column visited) cast by periodic queries so far: the cost of
   /// the wraps, against one per ray without them.
