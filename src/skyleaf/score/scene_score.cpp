@@ -34,7 +34,7 @@ PlantScore score_scene(const std::string& scene_path, const SkySource& sky, cons
                        const FluxProgress& progress) {
   PreparedPlant p = load_scene_plant(scene_path);
   const std::vector<uint8_t> receiver = plant_receivers(p, options);  // before the BVH: fails fast
-  build_scene(p);
+  build_scene(p, options.periodic);  // a scene can be the tile of a periodic field
   return trace_plant(p, receiver, sky, options, progress);
 }
 
