@@ -34,6 +34,7 @@ struct ScoreArgs {
   WeatherFlags weather;
   std::string scene;      ///< --scene FILE (docs/scene.md), in place of plant files
   std::string instances;  ///< --instances LIST: the copies of the scene that receive
+  std::string sensors;    ///< --sensors FILE: virtual sensors (docs/sensors.md)
 };
 
 // --scene takes the place of the plant files; each mesh's frame is set in the scene file.
@@ -108,12 +109,14 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
     require_plant_files(a.plants);
     if (!a.sky_dir.empty()) throw InputError("--sky does not go with --weather: the weather file gives the sky");
     if (a.scoring.periodic) throw InputError("--periodic does not go with --weather yet: score a fixed sky (--sky or sky flags)");
+    if (!a.sensors.empty()) throw InputError("--sensors does not go with --weather yet: score a fixed sky (--sky or sky flags)");
     run_weather_score(a.plants, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
     return;
   }
   refuse_weather_only_flags(app);
   ScoreOptions options = resolve_score_flags(a.scoring);
   options.instances = a.instances;
+  if (!a.sensors.empty()) options.sensors = SensorInput{a.sensors, read_sensor_file(a.sensors)};  // before any work
   if (a.tolerance_pct) check_tolerance_flags(a, app);
   const PlantView view = parse_plant_view(a.view);
   const PictureFormat format = choose_picture_format(a.format, a.render ? *a.render : "");
@@ -180,6 +183,9 @@ void add_score_command(CLI::App& app, Command& command) {
   sub->add_option("plants", args->plants, "plant meshes (.obj, .ply)");
   sub->add_option("--scene", args->scene, "a scene of many meshes and instances, .json or .csv (docs/scene.md)");
   sub->add_option("--instances", args->instances, "scene copies that receive, 0-based: e.g. 3-5,8 (default all)")
+      ->group("Scoring");
+  sub->add_option("--sensors", args->sensors,
+                  "virtual sensors, CSV of points and bars (docs/sensors.md): OUT/<stem>.sensors.csv")
       ->group("Scoring");
   sub->add_option("--sky", args->sky_dir, "a directory written by 'skyleaf sky' (otherwise the sky flags below)");
   add_sky_flags(*sub, args->sky);

@@ -151,3 +151,9 @@ put("instances", "field.csv", "x,y\n" + "".join(f"{0.75 * i},{0.2 * j}\n" for i 
 put("instances", "all_columns_crlf.csv", "rot_deg,z,y,x\r\n45,0.1,2,3\r\n-90,0,-1.5,0\r\n")
 put("instances", "one_row.csv", "x,y,z\n0,0,0\n")
 put("instances", "quoted_comment.csv", '# orchard\n"x","y",z\n1,2,0\n')
+# ------------------------------------------------------------------ sensors
+put("sensors", "points.csv", "name,x,y,z,nx,ny,nz\nabove,0,0,2,0,0,1\nbelow,0,0,0.1,0,0,-1\n")
+put("sensors", "bar_and_point.csv", "# a ceptometer\nname,x,y,z,nx,ny,nz,x2,y2,z2,points\n"
+    "bar,-0.5,0,0.3,0,0,1,0.5,0,0.3,11\ntilted,0.1,0.2,0.5,0.3,-0.2,1,,,,\n")
+put("sensors", "any_order_crlf.csv", "nz,ny,nx,z,y,x,name\r\n1,0,0,1.5,2,3,a\r\n1,0,0,1.5,2,4,b\r\n")
+put("sensors", "quoted_names.csv", 'name,x,y,z,nx,ny,nz,points,z2,y2,x2\n"row 1, east",0,0,0.2,0,1,0,2,0.2,1,0\n"a ""b""",1,1,1,0,0,1,,,,\n')

@@ -2,6 +2,7 @@
 
 #include "skyleaf/core/error.h"
 #include "skyleaf/sky/sky_hierarchy.h"
+#include "skyleaf/trace/flux_receivers.h"
 #include "skyleaf/trace/visibility.h"
 
 #include <chrono>
@@ -97,7 +98,10 @@ PlantScore trace_without_mesh(const PreparedPlant& p, std::vector<uint8_t> recei
                                                   *options.refine, nullptr, progress)
                           : compute_flux(p.mesh, s.receiver, sky.lights, *p.scene, options.flux, progress);
   s.seconds.trace = seconds_since(t0);
-  s.periodic_segments = p.scene->periodic_segments() - segments_before;
+  s.periodic_segments = p.scene->periodic_segments() - segments_before;  // the leaves' alone
+  if (options.sensors)
+    s.sensors = score_sensors(*options.sensors, sky.lights, *p.scene,
+                              shadow_ray_geometry(p.mesh, options.flux.ray_offset_m).offset_m);
 
   t0 = std::chrono::steady_clock::now();
   s.leaves = leaf_fluxes(p.mesh, s.flux, s.receiver);

@@ -7,6 +7,7 @@
 #include "skyleaf/score/leaf_table.h"
 #include "skyleaf/mesh/mesh_io.h"
 #include "skyleaf/scene/scene.h"
+#include "skyleaf/score/sensor_score.h"
 #include "skyleaf/sky/sky_source.h"
 #include "skyleaf/trace/visibility.h"
 
@@ -37,6 +38,9 @@ struct ScoreOptions {
   std::optional<DiscretizationChoice> choice;
   /// Set: score the plant as one tile of a periodic field.
   std::optional<PeriodicOptions> periodic;
+  /// Set: virtual sensors traced through the same scene after the leaves (they cast
+  /// no shadow, so the leaves' results are the same with or without them).
+  std::optional<SensorInput> sensors;
 };
 
 struct PhaseSeconds {
@@ -59,6 +63,8 @@ struct PlantScore {
   /// crossed; `flux.rays` without the wraps).
   std::optional<PeriodicTile> periodic_tile;
   uint64_t periodic_segments = 0;
+  /// Set when ScoreOptions::sensors was: what each sensor point receives.
+  std::optional<SensorScore> sensors;
 };
 
 /// Per-triangle receiver flags from a leaf-name pattern. Throws InputError for an

@@ -100,7 +100,7 @@ std::string leaves_csv(const PlantScore& s, const SkySource& sky) {
 }
 
 std::string score_summary_json(const PlantScore& s, const SkySource& sky, const ScoreOptions& options,
-                               double write_seconds) {
+                               double write_seconds, const std::string& sensors_table) {
   using json = nlohmann::ordered_json;
   const MeshLoadReport& r = s.report;
   json j;
@@ -165,6 +165,15 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
     j["scene"] = scene_summary(*s.layout);
     j["inputs"]["instances"] = options.instances.empty() ? std::string("(all instances)") : options.instances;
   }
+  if (s.sensors) {
+    j["sensors"] = {{"file", s.sensors->path},
+                    {"table", sensors_table},
+                    {"sensors", s.sensors->sensors.size()},
+                    {"points", s.sensors->point_count()},
+                    {"rays", s.sensors->light.rays},
+                    {"frame", "the scored mesh's world frame: ENU, metres"},
+                    {"seconds", s.sensors->seconds}};
+  }
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   j["seconds"] = {{"load", s.seconds.load},
                   {"bvh", s.seconds.bvh},
@@ -219,9 +228,16 @@ std::vector<std::string> write_score_outputs(const PlantScore& s, const SkySourc
     render_plant(s.mesh, values, out.view, style).save(*out.render, out.render_format);
     written.push_back(*out.render);
   }
+  std::string sensors_table;
+  if (s.sensors) {
+    sensors_table = out.stem + ".sensors.csv";
+    const std::string path = (base / sensors_table).string();
+    write_text_atomically(path, sensors_csv(*s.sensors, sky));
+    written.push_back(path);
+  }
   const std::string summary = (base / (out.stem + ".summary.json")).string();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_text_atomically(summary, score_summary_json(s, sky, options, seconds));
+  write_text_atomically(summary, score_summary_json(s, sky, options, seconds, sensors_table));
   written.push_back(summary);
   return written;
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// The files of `skyleaf score` for one plant: OUT/<stem>.ply (the mesh with per-face
-/// results), OUT/<stem>.leaves.csv (one row per leaf), OUT/<stem>.summary.json, and
+/// results), OUT/<stem>.leaves.csv (one row per leaf), OUT/<stem>.summary.json,
+/// OUT/<stem>.sensors.csv with --sensors (sensor_score.h), and
 /// optionally a false-colour picture (PNG, SVG or PDF). Each is written atomically.
 #include "skyleaf/report/plant_render.h"
 #include "skyleaf/score/score.h"
@@ -24,9 +25,10 @@ std::vector<std::pair<std::string, std::vector<double>>> face_properties(const P
 /// In relative mode a comment line says the units are relative to Lz.
 std::string leaves_csv(const PlantScore& score, const SkySource& sky);
 
-/// The run summary text (JSON).
+/// The run summary text (JSON). `sensors_table`: the sensors table's file name, named
+/// in the summary's `sensors` object when the run had sensors.
 std::string score_summary_json(const PlantScore& score, const SkySource& sky, const ScoreOptions& options,
-                               double write_seconds);
+                               double write_seconds, const std::string& sensors_table = "");
 
 struct ScoreOutputOptions {
   std::string out_dir;

@@ -1,0 +1,40 @@
+#pragma once
+/// Virtual sensors in a score run (docs/sensors.md): the sensor file's points traced
+/// through the plant's scene after its leaves, and the table OUT/<stem>.sensors.csv.
+#include "skyleaf/scene/sensor_file.h"
+#include "skyleaf/sky/sky_source.h"
+#include "skyleaf/trace/sensor_light.h"
+
+#include <string>
+#include <vector>
+
+namespace skyleaf {
+
+/// --sensors FILE, read before any scoring so a bad file fails fast.
+struct SensorInput {
+  std::string path;
+  std::vector<SensorSpec> sensors;
+};
+
+struct SensorScore {
+  std::string path;                 ///< the sensor file
+  std::vector<SensorSpec> sensors;
+  SensorLightResult light;          ///< every point of every sensor, sensors in file order
+  double seconds = 0.0;             ///< tracing them
+  std::size_t point_count() const { return light.points.size(); }
+};
+
+/// Traces every point of `input` under `lights` through `visibility` (ray offset as
+/// the leaves', ShadowRayGeometry::offset_m).
+SensorScore score_sensors(const SensorInput& input, const std::vector<Light>& lights, const VisibilityQuery& visibility,
+                          double ray_offset_m);
+
+/// The sensors table text. Columns: sensor,kind,point,x,y,z,nx,ny,nz,irradiance_w_m2,
+/// sun_w_m2,sky_w_m2,ground_w_m2,sun_gap_fraction,sky_gap_fraction. kind is `point`,
+/// `bar` (one row per point, point = 0 … N − 1 from the first end) or `bar_mean` (after
+/// the bar's points: the bar's centre, point empty, every value the mean over its
+/// points). A gap fraction with nothing to divide by (no sun in the sky; a plane that
+/// faces no sky light) is an empty cell.
+std::string sensors_csv(const SensorScore& score, const SkySource& sky);
+
+}  // namespace skyleaf
