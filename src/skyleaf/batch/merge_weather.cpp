@@ -134,12 +134,7 @@ WeatherScore joined_score(const NetcdfContents& joined, const WeatherSeries& w, 
     s.leaves.push_back(leaf);
     s.leaf_ids.push_back(id);
   }
-  s.energy_sun_j.assign(leaves, 0.0);
-  s.energy_sky_j.assign(leaves, 0.0);
-  s.energy_ground_j.assign(leaves, 0.0);
-  s.par_sun_j.assign(leaves, 0.0);
-  s.par_sky_j.assign(leaves, 0.0);
-  s.par_ground_j.assign(leaves, 0.0);
+  clear_energies(s, leaves);
   std::vector<double> seconds;
   for (std::size_t t = 0; t < w.steps.size(); ++t) {
     s.steps.push_back(t);

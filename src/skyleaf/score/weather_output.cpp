@@ -1,14 +1,11 @@
 #include "skyleaf/score/weather_output.h"
 
-#include "skyleaf/score/sun_clusters.h"
-
-#include "skyleaf/weather/weather_year.h"
-
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/version.h"
 
 #include "skyleaf/weather/weather_summary_json.h"
+#include "skyleaf/weather/weather_year.h"
 
 #include <nlohmann/json.hpp>
 
@@ -211,10 +208,9 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
                        "worst over the checked steps"}};
   std::size_t lit = 0;
   for (const StepSky& s : score.skies) lit += s.sun_excitance_w_m2 > 0.0;
-  const SunClusters grid(o.sun_merge_deg);
   j["sun"] = {{"merge_deg", o.sun_merge_deg},
-              {"grid_faces", grid.grid_faces()},
-              {"cell_radius_deg", grid.cell_radius_deg()},
+              {"grid_faces", score.sun_grid_faces},
+              {"cell_radius_deg", score.sun_cell_radius_deg},
               {"lit_steps", lit},
               {"directions_traced", score.sun_directions},
               {"note", "each lit step's sun traced along the centre of its cell of a fixed sky grid (the coarsest "

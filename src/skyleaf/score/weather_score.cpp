@@ -19,6 +19,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+void clear_energies(WeatherScore& out, std::size_t leaves) {
+  for (std::vector<double>* e : {&out.energy_sun_j, &out.energy_sky_j, &out.energy_ground_j, &out.par_sun_j,
+                                 &out.par_sky_j, &out.par_ground_j})
+    e->assign(leaves, 0.0);
+}
+
 void add_chunk_energies(WeatherScore& out, const WeatherChunk& chunk, const std::vector<double>& seconds) {
   const std::size_t leaves = out.energy_sun_j.size();
   SKYLEAF_CHECK(chunk.par.size() == chunk.count && seconds.size() == chunk.count && out.par_sun_j.size() == leaves);
@@ -72,12 +78,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.leaves = receiving_leaves(mesh, receiver);
   for (const LeafFlux& l : out.leaves) out.leaf_ids.push_back(leaf_output_id(mesh, l.leaf));
   const std::size_t leaves = out.leaves.size();
-  out.energy_sun_j.assign(leaves, 0.0);
-  out.energy_sky_j.assign(leaves, 0.0);
-  out.energy_ground_j.assign(leaves, 0.0);
-  out.par_sun_j.assign(leaves, 0.0);
-  out.par_sky_j.assign(leaves, 0.0);
-  out.par_ground_j.assign(leaves, 0.0);
+  clear_energies(out, leaves);
 
   const SkyBasis basis = sky_basis(options.sky.faces, options.sky.quadrature_sub_levels);
   out.skies.resize(steps.size());
@@ -168,6 +169,8 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     if (sink) sink(chunk);
   }
   out.sun_directions = clusters.size();
+  out.sun_grid_faces = clusters.grid_faces();
+  out.sun_cell_radius_deg = clusters.cell_radius_deg();
   return out;
 }
 

@@ -47,6 +47,8 @@ struct WeatherScore {
   double worst_horizontal_error = 0.0;  ///< |Σ M·z − DHI| / DHI before scaling, worst step
   std::size_t worst_step = 0;           ///< a position in `steps`
   std::size_t sun_directions = 0;  ///< suns traced: the clusters of the lit steps' suns
+  int sun_grid_faces = 0;              ///< the sun grid (SunClusters::grid_faces), 0: every sun its own
+  double sun_cell_radius_deg = 0.0;
   uint64_t rays = 0;
   double sky_seconds = 0.0, coefficient_seconds = 0.0, sun_seconds = 0.0;
 };
@@ -60,6 +62,9 @@ struct WeatherScore {
 WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t>& receiver,
                            const WeatherSeries& weather, const std::vector<std::size_t>& steps,
                            const WeatherScoreOptions& options, const WeatherChunkSink& sink);
+
+/// Sizes the run's per-leaf energies (shortwave and PAR) to `leaves` zeros.
+void clear_energies(WeatherScore& score, std::size_t leaves);
 
 /// Adds a chunk's steps to the run's per-leaf energies (shortwave and PAR), in step and
 /// leaf order, `seconds[s]` the length of the chunk's step s: how a run and a merge of
