@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: SHA-256 of batch manifests
 find_package(netCDF REQUIRED)  # per-leaf time series (NetCDF-4)
 find_package(date REQUIRED)     # calendar arithmetic and IANA time zones (system tzdata)
+find_package(utf8cpp REQUIRED)  # UTF-8 validity of names that reach the JSON summaries
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -1,6 +1,7 @@
 #pragma once
 // Invariants of an accepted optics file: the harness aborts on a violation,
 // tests/mesh/fuzz_regressions_test.cpp expects none.
+#include "skyleaf/core/name_pattern.h"
 #include "skyleaf/scatter/optics_file.h"
 
 #include <cmath>
@@ -38,7 +39,7 @@ inline std::string optics_inconsistency(const OpticsFile& f) {
   };
   for (const OpticsEntry& e : f.surfaces) {
     if (e.select.empty()) return "accepted a surface entry without a selector";
-    if (e.select.leaves.size() > kMaxOpticsPatternChars) return "accepted an overlong pattern";
+    if (e.select.leaves.size() > kMaxNamePatternChars) return "accepted an overlong pattern";
     const std::string broken = entry(e);
     if (!broken.empty()) return broken;
   }

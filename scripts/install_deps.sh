@@ -9,7 +9,7 @@ packages=(
   libembree-dev libopenmesh-dev libglm-dev libopenexr-dev libtbb-dev
   libgtest-dev libbenchmark-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libcairo2-dev fonts-dejavu-core
-  libssl-dev libhowardhinnant-date-dev tzdata
+  libssl-dev libhowardhinnant-date-dev tzdata libutfcpp-dev
   libnetcdf-dev netcdf-bin
   python3-dev python3-venv
   "$@"

@@ -136,6 +136,7 @@ TEST(Architecture, EachThirdPartyLibraryBehindOneFile) {
       {R"(#include\s*<date/date\.h>)", {"core/utc_time.cpp"}},
       {R"(#include\s*<date/tz\.h>)", {"core/time_zone.cpp"}},
       {R"(#include\s*<netcdf\.h>)", {"core/netcdf_file.cpp"}},
+      {R"(#include\s*<utf8(\.h|/))", {"core/utf8_text.cpp"}},
   };
   for (const auto& [pattern, owners] : rules) {
     const std::regex re(pattern);

@@ -247,5 +247,21 @@ TEST(MeshIoFaults, HugeDeclaredCountsAllocateLittleUnderAnAddressSpaceLimit) {
 #endif
 }
 
+// Names reach the JSON summaries, which hold UTF-8 only (core/utf8_text.h).
+TEST(MeshIoFaults, NamesThatAreNotUtf8AreRefusedWithTheLine) {
+  test::TempDir dir;
+  const std::string obj = dir / "bad.obj";
+  EXPECT_EQ(load_error(obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\ng leaf\xFF\xFE\nf 1 2 3\n"),
+            obj + ":4: the 'g' name is not UTF-8 text (byte 0xFF at byte 5); save the file as UTF-8");
+  EXPECT_NE(load_error(obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\no caf\xE9\nf 1 2 3\n").find(obj + ":4: the 'o' name is not UTF-8"),
+            std::string::npos);
+  const std::string ply = dir / "bad.ply";
+  EXPECT_NE(load_error(ply, "ply\nformat ascii 1.0\ncomment leaf_name 0 caf\xE9\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                            "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+                .find(ply + ":3: the leaf name is not UTF-8"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace skyleaf

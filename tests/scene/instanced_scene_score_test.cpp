@@ -35,7 +35,7 @@ SkySource sun_and_sky(double zenith_deg, int lights) {
 
 // The scene with every copy written out into the mesh and one BVH, scored as before instancing.
 PlantScore score_written_out(const std::string& path, const SkySource& sky, const ScoreOptions& options) {
-  LoadedScene l = load_scene(path, SceneBuildOptions{"", true});
+  LoadedScene l = load_scene(path, SceneBuildOptions{"", true, {}});
   EXPECT_TRUE(l.instanced.empty());
   PreparedPlant p;
   p.plant_path = path;

@@ -132,7 +132,7 @@ TEST(SceneBuild, WritesOutTheSelectedReceiverCopiesAndInstancesTheRest) {
   // The summary's numbers count every copy, however it was built.
   EXPECT_EQ(s.report.faces_in_file, flat.report.faces_in_file);
   EXPECT_EQ(s.report.triangles, flat.report.triangles);
-  EXPECT_THROW(load_scene(dir / "s.json", SceneBuildOptions{"3", false}), InputError);
+  EXPECT_THROW(load_scene(dir / "s.json", SceneBuildOptions{"3", false, {}}), InputError);
 }
 
 TEST(SceneBuild, ABadInstanceRowNamesTheTableAndLine) {

@@ -55,6 +55,18 @@ TEST(Score, APreparedPlantTracesLikeScorePlant) {
   EXPECT_NEAR(s.leaves[0].flux_front_w, 900.0 * 0.36, 1e-6 * 900.0 * 0.36);
 }
 
+TEST(Score, ReceiversPatternsAreBoundedLikeOpticsPatterns) {
+  Mesh mesh;
+  mesh.leaves.resize(1);
+  mesh.leaves[0].name = "leaf";
+  try {
+    select_receivers(mesh, "((a{99}){99}){99}");
+    ADD_FAILURE() << "a pattern of a million states was compiled";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--receivers: pattern '((a{99}){99}){99}': its repetition counts multiply to more than 1000");
+  }
+}
+
 TEST(Score, TracingNeedsTheScene) {
   test::TempDir dir;
   std::ofstream(dir / "t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";

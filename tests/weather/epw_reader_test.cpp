@@ -146,6 +146,13 @@ TEST(EpwReader, BadRowsNameTheLineAndWhatWasExpected) {
   EXPECT_EQ(message_of(one_day(1, row(2001, 2, 30, 1, "0", "0", "0"))), "test.epw:9: date 2001-2-30 does not exist");
 }
 
+TEST(EpwReader, AStationNameThatIsNotUtf8IsRefused) {
+  std::string text = kHeader;
+  text.replace(text.find("Testville"), 9, "M\xFCnchen");  // Latin-1 ü: the summary JSON could not hold it
+  EXPECT_NE(message_of(text).find("test.epw:1: the LOCATION station name is not UTF-8 text (byte 0xFC"), std::string::npos)
+      << message_of(text);
+}
+
 TEST(EpwReader, HeadersThatLie) {
   std::string text = one_day();
   // Truncated: the file stops before the declared end of its data period.

@@ -1,6 +1,7 @@
 #include "skyleaf/core/csv_reader.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/core/utf8_text.h"
 
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,7 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& nam
       } else {
         ++i;  // the comma
       }
+      check_utf8(cell.text, name + ":" + std::to_string(cell.line) + ":" + std::to_string(cell.column), "the cell");
       record.cells.push_back(std::move(cell));
     }
     records.push_back(std::move(record));

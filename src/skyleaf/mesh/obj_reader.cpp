@@ -2,6 +2,7 @@
 // polygons), g and o names, comments, CRLF and backslash continuation. Everything else
 // (vt, vn, usemtl, mtllib, s, ...) is read past; materials never define leaves.
 #include "skyleaf/core/error.h"
+#include "skyleaf/core/utf8_text.h"
 #include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <cmath>
@@ -44,6 +45,12 @@ class ObjParser {
  public:
   ObjParser(const std::string& path, RawMesh& raw) : path_(path), raw_(raw) {}
 
+  std::string checked_name(std::string_view line, std::string_view keyword, uint32_t line_no) const {
+    std::string name = name_after_keyword(line, keyword);
+    check_utf8(name, path_ + ":" + std::to_string(line_no), "the '" + std::string(keyword) + "' name");
+    return name;
+  }
+
   void statement(std::string_view line, uint32_t line_no) {
     tokenize(line, tokens_);
     if (tokens_.empty()) return;
@@ -54,10 +61,10 @@ class ObjParser {
       face(line_no);
     } else if (key == "g") {
       any_group_ = true;
-      group_ = intern(name_after_keyword(line, "g"), groups_, raw_.group_names);
+      group_ = intern(checked_name(line, "g", line_no), groups_, raw_.group_names);
     } else if (key == "o") {
       any_object_ = true;
-      object_ = intern(name_after_keyword(line, "o"), objects_, object_names_);
+      object_ = intern(checked_name(line, "o", line_no), objects_, object_names_);
     } else if (key == "vt" || key == "vn" || key == "vp" || key == "usemtl" || key == "mtllib" || key == "s" ||
                key == "usemap" || key == "maplib" || key == "mg" || key == "lod") {
       // Attributes and materials: not needed to score leaves.

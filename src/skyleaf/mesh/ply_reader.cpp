@@ -6,6 +6,7 @@
 // allocation, and every read is bounds-checked; data after the last declared element
 // is an error (a count too small), not silently dropped.
 #include "skyleaf/core/error.h"
+#include "skyleaf/core/utf8_text.h"
 #include "skyleaf/mesh/mesh_io_internal.h"
 
 #include <cmath>
@@ -253,6 +254,7 @@ Header read_header(const std::string& path, const std::string& bytes, RawMesh& r
         const std::size_t start = static_cast<std::size_t>(t[3].data() - line.data());
         std::string_view name = line.substr(start);
         while (!name.empty() && (name.back() == ' ' || name.back() == '\r' || name.back() == '\t')) name.remove_suffix(1);
+        check_utf8(name, path + ":" + std::to_string(line_no), "the leaf name");
         raw.id_names[id] = std::string(name);
       }
     } else if (key == "obj_info") {

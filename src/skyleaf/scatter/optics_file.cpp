@@ -3,6 +3,7 @@
 #include "skyleaf/scatter/optics_file_internal.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/core/name_pattern.h"
 #include "skyleaf/core/text_file.h"
 #include "skyleaf/scatter/optics_defaults.h"
 
@@ -20,9 +21,6 @@ namespace {
 // Shares within this of 1 add up to 1 (0.5 + 0.5 written as 0.5000000001 is a typo
 // worth refusing; 1e-9 is far below any share a file would give).
 constexpr double kShareSumSlack = 1e-9;
-
-// Most copies of a repeated group a leaf pattern may ask for (see check_leaf_pattern).
-constexpr double kMaxPatternCopies = 1000.0;
 
 std::string band_list(const OpticsFile& file) {
   std::string out;
@@ -103,37 +101,7 @@ bool parse_side(const std::string& text, bool& front, bool& back) {
 
 void check_leaf_pattern(const std::string& pattern, const std::string& where) {
   if (pattern.empty()) throw InputError(where + ": the leaf pattern is empty (leave the selector out for any leaf)");
-  if (pattern.size() > kMaxOpticsPatternChars)
-    throw InputError(where + ": the leaf pattern has " + std::to_string(pattern.size()) + " characters; at most " +
-                     std::to_string(kMaxOpticsPatternChars));
-  // std::regex copies a repeated group once per count, so nested counts multiply
-  // ("((a{99}){99}){99}" is a million states); leaf names need none of that.
-  double copies = 1.0;
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] == '\\') {
-      ++i;
-      continue;
-    }
-    if (pattern[i] != '{') continue;
-    double largest = 0.0, value = 0.0;
-    for (std::size_t k = i + 1; k < pattern.size() && pattern[k] != '}'; ++k) {
-      if (pattern[k] >= '0' && pattern[k] <= '9') {
-        value = std::min(1e9, value * 10.0 + (pattern[k] - '0'));
-        largest = std::max(largest, value);
-      } else {
-        value = 0.0;
-      }
-    }
-    copies *= std::max(1.0, largest);
-  }
-  if (copies > kMaxPatternCopies)
-    throw InputError(where + ": leaf pattern '" + pattern + "': its repetition counts multiply to more than " +
-                     std::to_string(static_cast<int>(kMaxPatternCopies)));
-  try {
-    std::regex(pattern, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    throw InputError(where + ": leaf pattern '" + pattern + "' is not a valid regular expression: " + e.what());
-  }
+  compile_name_pattern(pattern, where, "leaf pattern");
 }
 
 int64_t check_instance(double value, const std::string& where) {

@@ -56,9 +56,6 @@ struct OpticsFile {
   std::vector<uint8_t> ground_default;  ///< per band: 1 = the built-in soil (not in the file)
 };
 
-/// Longest leaf pattern accepted (std::regex compiles recursively).
-inline constexpr std::size_t kMaxOpticsPatternChars = 256;
-
 /// Parses optics JSON text standing for file `name` (docs/optics.md). InputError
 /// "<name>: <element path>: …" (e.g. `surfaces[1].optics.par.front.reflectance`) for a
 /// syntax error, an unknown key, a wrong type, and everything check_optics refuses.

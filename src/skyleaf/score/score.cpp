@@ -1,6 +1,7 @@
 #include "skyleaf/score/score.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/core/name_pattern.h"
 #include "skyleaf/sky/sky_hierarchy.h"
 #include "skyleaf/trace/flux_receivers.h"
 #include "skyleaf/trace/visibility.h"
@@ -17,13 +18,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::regex receivers_regex(const std::string& pattern) {
-  try {
-    return std::regex(pattern, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    throw InputError("--receivers '" + pattern + "' is not a valid regular expression: " + e.what());
-  }
-}
+std::regex receivers_regex(const std::string& pattern) { return compile_name_pattern(pattern, "--receivers", "pattern"); }
 
 std::vector<uint8_t> select_receivers(const Mesh& mesh, const std::string& pattern) {
   std::vector<uint8_t> leaf_receives(mesh.leaves.size(), 1);

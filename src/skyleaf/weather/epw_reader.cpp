@@ -3,6 +3,7 @@
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/number_text.h"
 #include "skyleaf/core/text_file.h"
+#include "skyleaf/core/utf8_text.h"
 
 #include <cmath>
 #include <fstream>
@@ -94,6 +95,7 @@ class Reader {
     if (l.fields.size() < 10) fail(l.number, "LOCATION has " + std::to_string(l.fields.size()) + " fields, expected 10");
     w.station = std::string(l.fields[1]) + ", " + std::string(l.fields[2]) + ", " + std::string(l.fields[3]) +
                 " (WMO " + std::string(l.fields[5]) + ")";
+    check_utf8(w.station, name_ + ":" + std::to_string(l.number), "the LOCATION station name");
     w.site.latitude_deg = number(l, 6, "LOCATION latitude", -90.0, 90.0);
     w.site.longitude_deg = number(l, 7, "LOCATION longitude", -180.0, 180.0);
     w.utc_offset_hours = number(l, 8, "LOCATION time zone (hours from UTC)", -12.0, 14.0);
