@@ -15,6 +15,7 @@ from ._skyleaf import __version__
 from ._sky import Sky, sky
 from ._scene import Scene
 from ._score import Result, score
+from ._weather import WeatherResult, score_weather
 from . import caribu
 
-__all__ = ["Sky", "sky", "Scene", "Result", "score", "caribu", "__version__"]
+__all__ = ["Sky", "sky", "Scene", "Result", "score", "WeatherResult", "score_weather", "caribu", "__version__"]

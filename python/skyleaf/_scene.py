@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from typing import Any, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -25,6 +25,15 @@ def _rows3(name: str, a: ArrayLike, integer: bool) -> np.ndarray:
     if not (np.issubdtype(arr.dtype, np.floating) or np.issubdtype(arr.dtype, np.integer)):
         raise ValueError(f"{name} must hold numbers (metres), not {arr.dtype}")
     return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+def _plot_text(plot: Optional[Tuple[float, float]]) -> Optional[str]:
+    """A plot size (x, y) in metres as --plot's "X,Y" (repr: exactly the floats)."""
+    if plot is None:
+        return None
+    if isinstance(plot, (str, bytes)) or len(plot) != 2:
+        raise ValueError(f"plot is an (x, y) pair of metres, not {plot!r}")
+    return f"{float(plot[0])!r},{float(plot[1])!r}"
 
 
 def _leaf_ids(a: ArrayLike, triangles: int) -> np.ndarray:
@@ -80,14 +89,47 @@ class Scene:
 
     @classmethod
     def from_file(cls, path: Union[str, os.PathLike], up: str = "z", unit: str = "m", north_deg: float = 0.0,
-                  *, refit: bool = False) -> "Scene":
+                  *, refit: bool = False, periodic: bool = False,
+                  plot: Optional[Tuple[float, float]] = None) -> "Scene":
         """Reads an OBJ or PLY plant as ``skyleaf score`` does (--up z|y, --unit m|cm|mm,
         --north-deg): its leaves from PLY leaf_id, OBJ groups, colours or connected
         components; degenerate faces skipped and counted (see ``warnings``), polygons
-        triangulated (``source_face`` maps each triangle to its file face)."""
+        triangulated (``source_face`` maps each triangle to its file face).
+
+        ``periodic=True`` (--periodic): the plant is one tile of an infinite field of
+        copies (docs/canopy.md), the tile its x/y bounds or ``plot=(x, y)`` metres
+        (--plot X,Y) centred on them; rays leaving the tile re-enter on the other side.
+        Such a scene is built once: its vertices cannot be moved."""
         scene = cls.__new__(cls)
-        scene._native = _skyleaf._Scene.from_file(os.fspath(path), up, unit, float(north_deg), bool(refit))
+        scene._native = _skyleaf._Scene.from_file(os.fspath(path), up, unit, float(north_deg), bool(refit),
+                                                  bool(periodic), _plot_text(plot))
         return scene
+
+    @classmethod
+    def from_scene_file(cls, path: Union[str, os.PathLike], *, instances: Optional[str] = None,
+                        periodic: bool = False, plot: Optional[Tuple[float, float]] = None, up: str = "z",
+                        unit: str = "m", north_deg: float = 0.0) -> "Scene":
+        """Reads a scene file (JSON or CSV, docs/scene.md) as ``skyleaf score --scene FILE``
+        does: its meshes placed by their instance tables, receivers and occluders.
+        ``instances`` (--instances, e.g. "0-3,7"): the copies that receive; the others
+        still cast shadows (traced as Embree instances). ``periodic``/``plot`` as in
+        from_file() (--periodic, --plot). Results gain the leaf table's ``mesh`` and
+        ``instance`` columns (a leaf id repeats in every copy). Built once: the vertices
+        of a scene cannot be moved. ValueError names the file and entry of a bad scene."""
+        scene = cls.__new__(cls)
+        scene._native = _skyleaf._Scene.from_scene_file(os.fspath(path), instances or "", up, unit,
+                                                        float(north_deg), bool(periodic), _plot_text(plot))
+        return scene
+
+    @property
+    def periodic(self) -> bool:
+        """Whether the scene is one tile of a periodic field."""
+        return bool(self._native.periodic)
+
+    @property
+    def instances(self) -> Optional[str]:
+        """A scene file's receiving copies as given (None: all)."""
+        return self._native.instances or None
 
     def update_vertices(self, vertices: ArrayLike) -> None:
         """Moves every vertex (a plant that grew: same triangles and leaves), float64 (V, 3).
@@ -96,8 +138,8 @@ class Scene:
         centre, as a new scene would be) and committed again: the BVH is rebuilt at
         Embree's MEDIUM quality, or refitted when the scene was made with refit=True.
         Either way no device, scene or buffer is made anew; ``bvh_seconds`` is the
-        update's time. ValueError (a wrong shape, a non-finite coordinate) leaves the
-        scene as it was. Safe against score() on other threads (they wait).
+        update's time. ValueError (a wrong shape, a non-finite coordinate, a periodic
+        tile or a scene file's scene) leaves the scene as it was. Safe against score() on other threads (they wait).
         """
         self._native.update_vertices(_rows3("vertices", vertices, integer=False))
 

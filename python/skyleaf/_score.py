@@ -15,7 +15,9 @@ from ._sky import Sky
 def _table(columns) -> np.ndarray:
     """A structured array from (name, values) columns of equal length."""
     arrays = [(name, np.asarray(values)) for name, values in columns]
-    dtype = [(name, "O" if a.dtype.kind in "OU" or name == "name" else a.dtype) for name, a in arrays]
+    # red_far_red holds None where it has no value: an object column always, so its
+    # dtype does not depend on the plant.
+    dtype = [(name, "O" if a.dtype.kind in "OU" or name in ("name", "red_far_red") else a.dtype) for name, a in arrays]
     n = len(arrays[0][1]) if arrays else 0
     table = np.empty(n, dtype=dtype)
     for name, a in arrays:
@@ -42,8 +44,11 @@ class Result:
             ``_``) ``B_direct_sun_w``, ``B_direct_sky_w``, ``B_direct_ground_w``,
             ``B_scattered_w``, ``B_incident_w``, ``B_absorbed_w``,
             ``B_scattered_error_w``, then ``par_absorbed_umol_s`` for a band ``par`` and
-            ``red_far_red`` when both ``red`` and ``far-red`` have wavelength ranges (NaN
-            where no far-red reaches the leaf: the table's empty cell).
+            ``red_far_red`` when both ``red`` and ``far-red`` have wavelength ranges: the
+            photon ratio as a float, or None where no far-red reaches the leaf (the
+            command leaves that cell of leaves.csv empty; no result holds NaN or Inf),
+            so an object column: ``np.array(r.leaves["red_far_red"], dtype=float)``
+            turns the Nones into NaN when that is wanted.
         summary: the summary.json content as a dict (inputs, counts, seconds, totals;
             with ``optics`` also ``optics`` and ``scattering``, the latter with each
             band's bounces and energy balance).

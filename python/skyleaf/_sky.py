@@ -9,6 +9,7 @@ from typing import Any, Optional, Tuple, Union
 import numpy as np
 
 from . import _skyleaf
+from . import _weather
 
 TimeLike = Union[str, _dt.datetime]
 
@@ -83,7 +84,9 @@ class Sky:
     def write(self, directory: Union[str, os.PathLike], map_size: int = 512, format: str = "png") -> list:
         """Writes the folder ``skyleaf sky -o DIR`` writes (lights.csv, sky.json, sky maps
         as EXR and previews in ``format``: png, svg or pdf); returns the paths. Only for
-        a sky made by skyleaf.sky(), not one read with from_dir()."""
+        a sky made by skyleaf.sky(), not one read with from_dir(). A weather sky writes
+        what ``skyleaf sky --weather FILE -o DIR`` writes: lights.csv, sky.json and
+        steps.csv (``map_size`` and ``format`` unused)."""
         return list(self._native.write(os.fspath(directory), map_size, format))
 
     def __len__(self) -> int:
@@ -117,6 +120,14 @@ def sky(
     sun_merge: Optional[float] = None,
     pressure: Optional[float] = None,
     temperature: Optional[float] = None,
+    weather: Union[str, os.PathLike, None] = None,
+    start: Optional[TimeLike] = None,
+    end: Optional[TimeLike] = None,
+    skip_missing: bool = False,
+    interval: Optional[float] = None,
+    interval_label: Optional[str] = None,
+    decomposition: Optional[str] = None,
+    year: Optional[int] = None,
 ) -> Sky:
     """Discretizes a sky into parallel lights, as ``skyleaf sky`` does with the same flags.
 
@@ -137,10 +148,34 @@ def sky(
         excitance: "moment" (default), "corners" or "paper". ground: "physical",
             "paper" or "none". albedo: ground albedo in [0, 1]. sun_merge: degrees.
         pressure (mbar), temperature (degrees C): for refraction.
+        start, end: the same as ``span=(start, end)``.
+
+    With ``weather`` (an EPW file, or a CSV table time,ghi,dni,dhi that needs ``lat``
+    and ``lon``): the cumulative sky of that file's steps, what ``skyleaf sky --weather
+    FILE`` writes (docs/weather.md): each step's sky (Perez all-weather by default) on
+    one set of p faces, the lights' excitances the means over the steps, each step's sun
+    a light weighted by its share (merged within ``sun_merge``, default 0.25 degrees),
+    the ground a lower hemisphere (``ground="hemisphere"``). ``span``/``start``/``end``
+    window the steps (those overlapping [start, end); default the whole file) and ``at``
+    takes the one step holding that instant (a boundary belongs to the later step).
+    ``skip_missing``, ``interval``, ``interval_label``, ``decomposition`` and ``year`` are
+    the command's weather flags. The place, times and irradiances come from the file:
+    ``dhi``, ``dni``, ``steps``, ``time_rule``, a fixed sun, ``relative``, ``excitance``,
+    ``pressure`` and ``temperature`` are refused, and ``lat``, ``lon``, ``elevation``
+    with an EPW file. ``summary`` is the folder's sky.json and ``span_seconds`` the
+    steps' total length (the lights are means over it); write() writes lights.csv,
+    sky.json and steps.csv. For the light of each step, see skyleaf.score_weather().
 
     Raises:
         ValueError: any input the command would refuse, with its message.
     """
+    if start is not None or end is not None:
+        if span is not None:
+            raise ValueError("give span=(start, end) or start= and end=, not both")
+        span = (start, end)
+    if weather is not None:
+        return _weather_sky(weather, locals())
+    _weather.refuse_weather_only(locals())
     kwargs = dict(lat=lat, lon=lon, elevation=elevation, pressure=pressure, temperature=temperature,
                   at=_iso(at), tz=tz, steps=steps, time_rule=time_rule, sun_zenith=sun_zenith,
                   sun_azimuth=sun_azimuth, model=model, relative=relative, dhi=dhi, dni=dni, lights=lights,
@@ -149,4 +184,22 @@ def sky(
         if isinstance(span, (str, bytes)) or len(span) != 2:
             raise ValueError("span is a (start, end) pair of times")
         kwargs["start"], kwargs["end"] = _iso(span[0]), _iso(span[1])
+        kwargs = {k: v for k, v in kwargs.items() if not (k in ("start", "end") and v is None)}
     return Sky(_skyleaf.make_sky(**{k: v for k, v in kwargs.items() if v is not None}))
+
+
+def _weather_sky(weather, given: dict) -> Sky:
+    _weather.refuse_weather_replaced(given)
+    span = given["span"]
+    start, end = (None, None)
+    if span is not None:
+        if isinstance(span, (str, bytes)) or len(span) != 2:
+            raise ValueError("span is a (start, end) pair of times")
+        start, end = span
+    kwargs = _weather.weather_kwargs(
+        weather, lat=given["lat"], lon=given["lon"], elevation=given["elevation"], tz=given["tz"], at=given["at"],
+        start=start, end=end, skip_missing=given["skip_missing"], interval=given["interval"],
+        interval_label=given["interval_label"], decomposition=given["decomposition"], year=given["year"],
+        model=given["model"], lights=given["lights"], albedo=given["albedo"], ground=given["ground"],
+        sun_merge=given["sun_merge"])
+    return Sky(_skyleaf.weather_sky(**kwargs))

@@ -69,7 +69,7 @@ def test_python_equals_the_commands_scattering_files(cli, maize, tmp_path):
             if name in ("name", "leaf_id", "triangles", "closed_shell"):
                 want = str(value)
             else:
-                want = "" if np.isnan(value) else csv_cell(value)
+                want = "" if value is None else csv_cell(value)
             assert row[name] == want, (name, row[name], value)
 
     # The summary's scattering block: JSON numbers round-trip, so equal exactly.
@@ -152,3 +152,57 @@ def test_the_commands_refusals(maize, tmp_path):
         skyleaf.score(scene, sky(), optics=optics, scatter_rays=0)
     with pytest.raises(ValueError, match="--scatter-tol"):
         skyleaf.score(scene, sky(), optics=optics, scatter_tol=1.5)
+
+
+# A leaf under a black cover, with the sun at the zenith and no sky or ground light:
+# neither red nor far-red reaches it, directly or scattered.
+DARK_OPTICS = """kind,band,leaves,side,reflectance,transmittance
+band,red,,,,
+band,far-red,,,,
+surface,red,cover,both,0,0
+surface,far-red,cover,both,0,0
+surface,red,lit,both,typical,
+surface,far-red,lit,both,typical,
+surface,red,dark,both,typical,
+surface,far-red,dark,both,typical,
+"""
+
+
+def test_red_far_red_is_none_where_no_far_red_arrives_as_the_command_leaves_its_cell_empty(cli, tmp_path):
+    flat = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], dtype=np.float64)
+    cover = flat * 4.0 - [1.5, 1.5, 0.0] + [0.0, 0.0, 0.5]  # 0.5 m above the dark leaf, past its edges
+    lit = flat + [20.0, 0.0, 0.0]  # far off, in the sun
+    vertices = np.vstack([flat, cover, lit])
+    triangles = [[0, 1, 2], [3, 4, 5], [6, 7, 8]]
+    names = {0: "dark", 1: "cover", 2: "lit"}
+    scene = skyleaf.Scene(vertices, triangles, [0, 1, 2], names)
+    optics = write(tmp_path, "optics.csv", DARK_OPTICS)
+    sky = skyleaf.sky(sun_zenith=0.0, dni=800.0, dhi=0.0, ground="none", lights=4)
+    r = skyleaf.score(scene, sky, optics=optics, receivers="dark|lit")
+    ratio = dict(zip(r.leaves["name"], r.leaves["red_far_red"]))
+    assert r.leaves.dtype["red_far_red"] == object  # whatever the plant
+    assert ratio["dark"] is None
+    assert isinstance(ratio["lit"], float) and np.isfinite(ratio["lit"]) and ratio["lit"] > 0
+    # No NaN or Inf anywhere in the numeric columns.
+    for name in r.leaves.dtype.names:
+        if name not in ("name", "red_far_red"):
+            assert np.all(np.isfinite(r.leaves[name].astype(np.float64))), name
+    assert r.to_pandas()["red_far_red"].tolist() == [ratio[n] for n in r.leaves["name"]]
+
+    # The command, on the same plant as a PLY: the dark leaf's cell is empty.
+    ply = tmp_path / "plant.ply"
+    header = ["ply", "format ascii 1.0", "element vertex 9", "property double x", "property double y",
+              "property double z", "element face 3", "property list uchar int vertex_indices", "property int leaf_id",
+              "end_header"]
+    body = [" ".join(repr(float(c)) for c in v) for v in vertices] + [f"3 {a} {b} {c} {i}" for i, (a, b, c) in
+                                                                      enumerate(triangles)]
+    ply.write_text("\n".join(header + body) + "\n")
+    ply_optics = write(tmp_path, "ply_optics.csv", DARK_OPTICS.replace(",cover,", ",leaf_1,")
+                       .replace(",lit,", ",leaf_2,").replace(",dark,", ",leaf_0,"))
+    out = tmp_path / "out"
+    subprocess.run([str(cli), "score", str(ply), "--sun-zenith", "0", "--dni", "800", "--dhi", "0", "--ground", "none",
+                    "-p", "4", "--optics", str(ply_optics), "--receivers", "leaf_0|leaf_2", "-o", str(out), "-q"],
+                   check=True)
+    lines = [l for l in (out / "plant.leaves.csv").read_text().splitlines() if not l.startswith("#")]
+    cells = {row["leaf_id"]: row["red_far_red"] for row in csv.DictReader(lines)}
+    assert cells["0"] == "" and float(cells["2"]) == pytest.approx(ratio["lit"], rel=1e-8)

@@ -23,4 +23,5 @@ NB_MODULE(_skyleaf, m) {
   skyleaf::python::bind_sky(m);
   skyleaf::python::bind_plant(m);
   skyleaf::python::bind_caribu(m);
+  skyleaf::python::bind_weather(m);
 }

@@ -12,6 +12,7 @@
 #include <skyleaf/mesh/mesh_arrays.h>
 #include <skyleaf/score/moving_plant.h>
 #include <skyleaf/score/scatter_output.h>
+#include <skyleaf/score/scene_score.h>
 #include <skyleaf/score/score_output.h>
 #include <skyleaf/score/score_settings.h>
 
@@ -22,6 +23,7 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 
+#include <cmath>
 #include <mutex>
 #include <shared_mutex>
 
@@ -46,23 +48,55 @@ std::unique_ptr<PythonScene> scene_from_arrays(const Rows3& vertices, const Inde
   return s;
 }
 
-std::unique_ptr<PythonScene> scene_from_file(const std::string& path, const std::string& up, const std::string& unit,
-                                             double north_deg, bool refit) {
-  ScoreSettings settings;  // the CLI's --up, --unit and --north-deg, checked as it checks them
+// The CLI's --up, --unit, --north-deg, --periodic and --plot, checked as it checks them.
+ScoreOptions load_options(const std::string& up, const std::string& unit, double north_deg, bool periodic,
+                          const std::optional<std::string>& plot) {
+  ScoreSettings settings;
   settings.up = up;
   settings.unit = unit;
   settings.north_deg = north_deg;
-  const ScoreOptions options = resolve_score_settings(settings);
+  settings.periodic = periodic;
+  settings.plot = plot;
+  return resolve_score_settings(settings);
+}
+
+std::unique_ptr<PythonScene> scene_from_file(const std::string& path, const std::string& up, const std::string& unit,
+                                             double north_deg, bool refit, bool periodic,
+                                             const std::optional<std::string>& plot) {
+  const ScoreOptions options = load_options(up, unit, north_deg, periodic, plot);
+  if (refit && periodic) throw InputError("refit=True does not go with periodic=True: a periodic tile cannot be moved");
   auto s = std::make_unique<PythonScene>();
   s->refit = refit;
+  s->periodic = periodic;
   nb::gil_scoped_release release;
   s->plant = load_plant(path, options.load);
-  build_moving_scene(s->plant, bvh_quality(refit));
+  if (periodic) build_scene(s->plant, options.periodic);  // as `skyleaf score --periodic` builds it
+  else build_moving_scene(s->plant, bvh_quality(refit));
+  return s;
+}
+
+// A scene file (docs/scene.md) as `skyleaf score --scene FILE [--instances SEL]
+// [--periodic [--plot X,Y]]` loads and builds it. The instance selection is checked
+// here (plant_receivers), so a bad one fails before any scoring.
+std::unique_ptr<PythonScene> scene_from_scene_file(const std::string& path, const std::string& instances,
+                                                   const std::string& up, const std::string& unit, double north_deg,
+                                                   bool periodic, const std::optional<std::string>& plot) {
+  ScoreOptions options = load_options(up, unit, north_deg, periodic, plot);
+  options.instances = instances;
+  auto s = std::make_unique<PythonScene>();
+  s->periodic = periodic;
+  s->instances = instances;
+  nb::gil_scoped_release release;
+  s->plant = load_scene_plant(path, options);
+  (void)plant_receivers(s->plant, options);
+  build_scene(s->plant, options.periodic);
   return s;
 }
 
 void update_vertices(PythonScene& s, const Rows3& vertices) {
-  if (s.periodic) throw InputError("the vertices of a periodic scene (a CARIBU pattern's tile) cannot be moved: read it again");
+  if (s.periodic) throw InputError("the vertices of a periodic scene (a periodic tile or a CARIBU pattern's) cannot be moved: read it again");
+  if (s.plant.layout)
+    throw InputError("the vertices of a scene file's scene (" + s.plant.plant_path + ") cannot be moved: read it again");
   std::vector<Vec3> positions = positions_of(vertices);
   nb::gil_scoped_release release;
   std::unique_lock<std::shared_mutex> lock(s.mutex);
@@ -113,6 +147,17 @@ std::vector<std::pair<std::string, nb::object>> leaf_columns(const PlantScore& s
   }
   std::vector<std::pair<std::string, nb::object>> c;
   const auto add = [&](const char* column, nb::object values) { c.emplace_back(column, std::move(values)); };
+  if (s.layout) {  // scene_column_names: which copy of which mesh each row is
+    std::vector<std::string> mesh(n);
+    std::vector<int64_t> instance(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ScenePart& part = s.layout->parts[s.layout->leaf_part[s.leaves[i].leaf]];
+      mesh[i] = s.layout->meshes[part.mesh].name;
+      instance[i] = part.instance;
+    }
+    add("mesh", nb::cast(mesh));
+    add("instance", nb::cast(to_numpy(std::move(instance))));
+  }
   add("leaf_id", nb::cast(to_numpy(std::move(id))));
   add("name", nb::cast(name));
   add("triangles", nb::cast(to_numpy(std::move(triangles))));
@@ -137,7 +182,17 @@ std::vector<std::pair<std::string, nb::object>> leaf_columns(const PlantScore& s
       const std::vector<double> row = scatter_leaf_values(*s.scatter, s.leaves[i]);
       for (std::size_t k = 0; k < names.size(); ++k) values[k][i] = row[k];
     }
-    for (std::size_t k = 0; k < names.size(); ++k) c.emplace_back(names[k], nb::cast(to_numpy(std::move(values[k]))));
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k] != "red_far_red") {
+        c.emplace_back(names[k], nb::cast(to_numpy(std::move(values[k]))));
+        continue;
+      }
+      // No NaN in any output: where no far-red reaches a leaf the ratio has no value,
+      // None, as the command leaves that cell of leaves.csv empty (scatter_leaf_cells).
+      nb::list ratio;
+      for (double v : values[k]) ratio.append(std::isnan(v) ? nb::none() : nb::cast(v));
+      c.emplace_back(names[k], std::move(ratio));
+    }
   }
   return c;
 }
@@ -149,6 +204,7 @@ PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, 
   settings.sides = sides;
   settings.receivers = receivers;
   ScoreOptions options = resolve_score_settings(settings);
+  options.instances = scene.instances;  // a scene file's receiving copies (--instances)
   options.scatter = resolve_scatter_request(scatter);  // --optics and its knobs, as the CLI resolves them
   PlantScore s;
   std::vector<std::pair<std::string, std::vector<double>>> faces;
@@ -156,7 +212,7 @@ PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, 
   {
     nb::gil_scoped_release release;
     std::shared_lock<std::shared_mutex> lock(scene.mutex);
-    const std::vector<uint8_t> receiver = select_receivers(scene.plant.mesh, options.receivers);
+    const std::vector<uint8_t> receiver = plant_receivers(scene.plant, options);
     s = trace_plant(scene.plant, receiver, sky.source, options);
     faces = face_properties(s);
     r.summary_json = score_summary_json(s, sky.source, options, 0.0);
@@ -174,7 +230,12 @@ void bind_plant(nb::module_& m) {
       .def_static("from_arrays", &scene_from_arrays, nb::arg("vertices"), nb::arg("triangles"), nb::arg("leaf_ids"),
                   nb::arg("leaf_names"), nb::arg("refit"))
       .def_static("from_file", &scene_from_file, nb::arg("path"), nb::arg("up"), nb::arg("unit"),
-                  nb::arg("north_deg"), nb::arg("refit"))
+                  nb::arg("north_deg"), nb::arg("refit"), nb::arg("periodic"), nb::arg("plot").none())
+      .def_static("from_scene_file", &scene_from_scene_file, nb::arg("path"), nb::arg("instances"), nb::arg("up"),
+                  nb::arg("unit"), nb::arg("north_deg"), nb::arg("periodic"), nb::arg("plot").none())
+      .def_prop_ro("periodic", [](const PythonScene& s) { return s.periodic; })
+      .def_prop_ro("instances", [](const PythonScene& s) { return s.instances; })
+      .def_prop_ro("is_scene", [](const PythonScene& s) { return s.plant.layout != nullptr; })
       .def("update_vertices", &update_vertices, nb::arg("vertices"))
       .def_prop_ro("refit", [](const PythonScene& s) { return s.refit; })
       // Arrays are fresh copies the caller owns (rv_policy::move: not views of the scene).

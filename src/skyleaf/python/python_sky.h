@@ -5,12 +5,18 @@
 #include <skyleaf/sky/sky_source.h>
 
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace skyleaf::python {
 
 struct PythonSky {
   SkySource source;
   std::optional<Sky> sky;
+  /// A cumulative weather sky: the files `skyleaf sky --weather -o DIR` writes (name,
+  /// text), which Sky.write() writes again.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 }  // namespace skyleaf::python

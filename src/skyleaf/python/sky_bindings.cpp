@@ -5,6 +5,7 @@
 #include "numpy_arrays.h"
 #include "python_sky.h"
 
+#include <skyleaf/core/atomic_file.h>
 #include <skyleaf/core/error.h>
 #include <skyleaf/report/picture_format.h>
 #include <skyleaf/sky/sky_output.h>
@@ -15,6 +16,8 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
+
+#include <filesystem>
 
 namespace skyleaf::python {
 namespace {
@@ -63,6 +66,17 @@ void bind_sky(nb::module_& m) {
       .def_prop_ro("computed", [](const PythonSky& s) { return s.sky.has_value(); })
       .def("light_columns", &light_columns)
       .def("write", [](const PythonSky& s, const std::string& dir, int map_size, const std::string& format) {
+        if (!s.files.empty()) {  // a weather sky: the folder `skyleaf sky --weather -o DIR` writes
+          nb::gil_scoped_release release;
+          check_output_directory(dir);
+          make_directories(dir);
+          std::vector<std::string> written;
+          for (const auto& [name, text] : s.files) {
+            written.push_back((std::filesystem::path(dir) / name).string());
+            write_text_atomically(written.back(), text);
+          }
+          return written;
+        }
         if (!s.sky) throw InputError("a sky read from " + s.source.origin + " has no radiance to write: only a sky made by skyleaf.sky() can be written");
         if (map_size < 16 || map_size > 8192)
           throw InputError("map_size " + std::to_string(map_size) + " is outside [16, 8192] pixels");
