@@ -31,9 +31,13 @@ def _plot_text(plot: Optional[Tuple[float, float]]) -> Optional[str]:
     """A plot size (x, y) in metres as --plot's "X,Y" (repr: exactly the floats)."""
     if plot is None:
         return None
-    if isinstance(plot, (str, bytes)) or len(plot) != 2:
+    try:
+        x, y = (float(v) for v in plot) if not isinstance(plot, (str, bytes)) else (None, None)
+    except (TypeError, ValueError):
+        x = y = None
+    if x is None or y is None:
         raise ValueError(f"plot is an (x, y) pair of metres, not {plot!r}")
-    return f"{float(plot[0])!r},{float(plot[1])!r}"
+    return f"{x!r},{y!r}"
 
 
 def _leaf_ids(a: ArrayLike, triangles: int) -> np.ndarray:
@@ -107,18 +111,19 @@ class Scene:
 
     @classmethod
     def from_scene_file(cls, path: Union[str, os.PathLike], *, instances: Optional[str] = None,
-                        periodic: bool = False, plot: Optional[Tuple[float, float]] = None, up: str = "z",
-                        unit: str = "m", north_deg: float = 0.0) -> "Scene":
+                        periodic: bool = False, plot: Optional[Tuple[float, float]] = None) -> "Scene":
         """Reads a scene file (JSON or CSV, docs/scene.md) as ``skyleaf score --scene FILE``
         does: its meshes placed by their instance tables, receivers and occluders.
         ``instances`` (--instances, e.g. "0-3,7"): the copies that receive; the others
         still cast shadows (traced as Embree instances). ``periodic``/``plot`` as in
         from_file() (--periodic, --plot). Results gain the leaf table's ``mesh`` and
         ``instance`` columns (a leaf id repeats in every copy). Built once: the vertices
-        of a scene cannot be moved. ValueError names the file and entry of a bad scene."""
+        of a scene cannot be moved. Each mesh's frame is the scene file's own (its
+        ``up``, ``unit`` and ``transform`` keys). ValueError names the file and entry of
+        a bad scene."""
         scene = cls.__new__(cls)
-        scene._native = _skyleaf._Scene.from_scene_file(os.fspath(path), instances or "", up, unit,
-                                                        float(north_deg), bool(periodic), _plot_text(plot))
+        scene._native = _skyleaf._Scene.from_scene_file(os.fspath(path), instances or "", bool(periodic),
+                                                        _plot_text(plot))
         return scene
 
     @property

@@ -78,10 +78,10 @@ std::unique_ptr<PythonScene> scene_from_file(const std::string& path, const std:
 // A scene file (docs/scene.md) as `skyleaf score --scene FILE [--instances SEL]
 // [--periodic [--plot X,Y]]` loads and builds it. The instance selection is checked
 // here (plant_receivers), so a bad one fails before any scoring.
+// Each mesh's frame is the scene file's (its up and unit keys): no --up, --unit or --north-deg.
 std::unique_ptr<PythonScene> scene_from_scene_file(const std::string& path, const std::string& instances,
-                                                   const std::string& up, const std::string& unit, double north_deg,
                                                    bool periodic, const std::optional<std::string>& plot) {
-  ScoreOptions options = load_options(up, unit, north_deg, periodic, plot);
+  ScoreOptions options = load_options("z", "m", 0.0, periodic, plot);
   options.instances = instances;
   auto s = std::make_unique<PythonScene>();
   s->periodic = periodic;
@@ -231,8 +231,8 @@ void bind_plant(nb::module_& m) {
                   nb::arg("leaf_names"), nb::arg("refit"))
       .def_static("from_file", &scene_from_file, nb::arg("path"), nb::arg("up"), nb::arg("unit"),
                   nb::arg("north_deg"), nb::arg("refit"), nb::arg("periodic"), nb::arg("plot").none())
-      .def_static("from_scene_file", &scene_from_scene_file, nb::arg("path"), nb::arg("instances"), nb::arg("up"),
-                  nb::arg("unit"), nb::arg("north_deg"), nb::arg("periodic"), nb::arg("plot").none())
+      .def_static("from_scene_file", &scene_from_scene_file, nb::arg("path"), nb::arg("instances"),
+                  nb::arg("periodic"), nb::arg("plot").none())
       .def_prop_ro("periodic", [](const PythonScene& s) { return s.periodic; })
       .def_prop_ro("instances", [](const PythonScene& s) { return s.instances; })
       .def_prop_ro("is_scene", [](const PythonScene& s) { return s.plant.layout != nullptr; })
