@@ -53,6 +53,8 @@ class Result:
             with ``optics`` also ``optics`` and ``scattering``, the latter with each
             band's bounces and energy balance).
         trace_seconds: wall time of the ray tracing alone, s.
+        face_incident: with ``optics``, per band name, ``(front_w, back_w)``: each
+            triangle's incident power (direct + scattered) per face, W.
 
     In the paper's relative mode the fluxes are in Lz sr m2, not W (see summary["units"]).
     """
@@ -62,6 +64,9 @@ class Result:
         self.leaves: np.ndarray = _table(native.leaf_columns)
         self.summary: dict = json.loads(native.summary_json)
         self.trace_seconds: float = native.trace_seconds
+        #: With optics: per band, (front_w, back_w) per triangle, the power arriving on
+        #: each face, direct and scattered (0 for non-receivers).
+        self.face_incident: dict = dict(native.face_incident)
 
     # The per-triangle parts by their short names.
     @property
@@ -102,7 +107,8 @@ class Result:
 
 def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receivers: Optional[str] = None,
           optics: Union[str, os.PathLike, None] = None, bounces: Optional[int] = None,
-          scatter_tol: Optional[float] = None, scatter_rays: Optional[int] = None) -> Result:
+          scatter_tol: Optional[float] = None, scatter_rays: Optional[int] = None,
+          ground_plane: Union[bool, float] = False, ground_cells: int = 256, ground_samples: int = 2) -> Result:
     """Traces ``scene`` under ``sky``: what ``skyleaf score`` computes, as arrays.
 
     Args:
@@ -118,6 +124,14 @@ def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receiver
             this share (default 1e-3; --scatter-tol).
         scatter_rays: with ``optics``, rays per face, traced once (default 64;
             --scatter-rays).
+        ground_plane: True, or a height z in metres (--ground-plane [Z]): a horizontal
+            Lambertian ground plane under the plant (docs/ground.md) at the mesh's lowest
+            point (or z), lit by the sky and shaded by the plant, that lights the leaves in
+            place of the sky's ground light (at the sky's albedo; with ``optics``, at the
+            optics file's ground albedo, as part of the scattering). Under a periodic
+            scene it is the tile's. The sky must record its albedo (a skyleaf.sky()).
+        ground_cells: cells along the plane's longer side (--ground-cells).
+        ground_samples: k x k points per cell (--ground-samples).
 
     The GIL is released while tracing; Embree and TBB use every core. Results are the
     same bit for bit for any thread count, and equal the command's files.
@@ -135,4 +149,7 @@ def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receiver
                                  None if optics is None else os.fspath(optics),
                                  None if bounces is None else int(bounces),
                                  None if scatter_tol is None else float(scatter_tol),
-                                 None if scatter_rays is None else int(scatter_rays)))
+                                 None if scatter_rays is None else int(scatter_rays),
+                                 ground_plane is not False,
+                                 None if isinstance(ground_plane, bool) else float(ground_plane),
+                                 int(ground_cells), int(ground_samples)))

@@ -9,8 +9,10 @@ A front end for code written against CARIBU (openalea/caribu, CaribuScene.run)::
     out["area"]    # {label: area, m2}
 
 The readers are the caribu layer's (src/skyleaf/caribu, docs/caribu.md): bad files
-raise ValueError naming the file and the line. Only direct light (CARIBU's
-``direct=True``, its ray casting) is computed; scattering is issue #14's next step.
+raise ValueError naming the file and the line. ``direct=True`` is CARIBU's ray casting
+(first-order interception); ``direct=False`` carries the light the labels reflect and
+transmit (their .opt optics) and the soil's reflection through skyleaf's scattering
+(docs/scattering.md) in place of Canestra's radiosity.
 
 Conventions, from CARIBU's source (openalea/caribu, docs/caribu.md "Python"):
 
@@ -38,7 +40,9 @@ Conventions, from CARIBU's source (openalea/caribu, docs/caribu.md "Python"):
 """
 from __future__ import annotations
 
+import json
 import os
+import re
 import tempfile
 from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, Tuple, Union
 
@@ -53,10 +57,6 @@ PathLike = Union[str, os.PathLike]
 
 #: CaribuScene.default_material: (rho, tau) of a label when no .opt is given.
 DEFAULT_MATERIAL = (0.06, 0.07)
-
-#: The issue the scattering part of the Python front end waits on.
-SCATTERING_ISSUE = "#14"
-
 
 class CanScene:
     """A CARIBU scene: a skyleaf Scene with one leaf per label, and the labels.
@@ -194,12 +194,47 @@ def _per_label(values: np.ndarray, area: np.ndarray, label: np.ndarray, labels: 
     return out
 
 
+def _opt_paths(opt: Any) -> list:
+    if opt is None:
+        return []
+    if isinstance(opt, (str, os.PathLike)):
+        return [os.fspath(opt)]
+    return [os.fspath(o) for o in opt]
+
+
+def _scatter_optics(can: CanScene, opts: Sequence[str]) -> Tuple[dict, list]:
+    """The optics file (docs/optics.md, JSON) of the .opt files on this scene: one band per
+    .opt, named by its stem as CaribuScene names bands, of share 1 (CARIBU lights each
+    band with the same lights, in that band's units); per label one surface entry, its
+    leaf by its exact name, with caribu_label_optics' sup optics on the front face and
+    inf on the back (a stem or the soil label opaque); the ground's albedo the soil's."""
+    label_values = np.ascontiguousarray(can.label, dtype=np.int64)
+    bands, ground, per_band = [], {}, []
+    for path in opts:
+        band, soil, rho_sup, tau_sup, rho_inf, tau_inf = _skyleaf.caribu_label_optics(label_values, path)
+        bands.append({"name": band, "share": 1.0})
+        ground[band] = soil
+        per_band.append((band, rho_sup, tau_sup, rho_inf, tau_inf))
+    names = can.scene.leaf_names
+    surfaces = []
+    for i, name in enumerate(names):
+        optics = {}
+        for band, rho_sup, tau_sup, rho_inf, tau_inf in per_band:
+            optics[band] = {"front": {"reflectance": float(rho_sup[i]), "transmittance": float(tau_sup[i])},
+                            "back": {"reflectance": float(rho_inf[i]), "transmittance": float(tau_inf[i])}}
+        surfaces.append({"leaves": re.escape(name), "optics": optics})
+    return {"bands": bands, "surfaces": surfaces, "ground": ground}, per_band
+
+
 def run(scene: Any, lights: Any = ((1.0, (0.0, 0.0, -1.0)),), *, pattern: Optional[PathLike] = None,
-        opt: Optional[PathLike] = None, unit: str = "m", direct: bool = True, infinite: Optional[bool] = None,
-        samples: int = 1, per_triangle: bool = False) -> Dict[str, Dict[int, float]]:
+        opt: Union[PathLike, Sequence[PathLike], None] = None, unit: str = "m", direct: bool = True,
+        infinite: Optional[bool] = None, samples: int = 1, per_triangle: bool = False, soil: bool = True,
+        soil_z: Optional[float] = None, scatter_rays: int = 64, bounces: int = 100, scatter_tol: float = 1e-3,
+        soil_cells: int = 32) -> Dict[str, Any]:
     """CARIBU's aggregated result of ``CaribuScene(scene, light, pattern, opt,
-    scene_unit=unit).run(direct=True, infinite=pattern is not None, split_face=True,
-    simplify=True)``, computed by skyleaf's ray tracer.
+    scene_unit=unit).run(direct=direct, infinite=pattern is not None, split_face=True,
+    simplify=True)``, computed by skyleaf's ray tracer (and, for ``direct=False``, its
+    scattering, docs/scattering.md).
 
     Args:
         scene: a .can path, a CanScene (read_can), or CARIBU's scene dict
@@ -208,45 +243,75 @@ def run(scene: Any, lights: Any = ((1.0, (0.0, 0.0, -1.0)),), *, pattern: Option
             (default CaribuScene.default_light, one vertical light of E = 1).
         pattern: a *.8 file: the scene is one tile of an infinite canopy (CARIBU's
             ``infinite=True``); None: the scene stands alone.
-        opt: a .opt file for Eabs and Ei; None: DEFAULT_MATERIAL for every label.
+        opt: a .opt file, or a list of them (one band each, named by the file's stem);
+            None: DEFAULT_MATERIAL for every label (direct=True only).
         unit: the scene unit (CARIBU's scene_unit), "m", "cm" or "mm", for a path or a
             dict (a CanScene keeps the unit it was read in).
-        direct: True only (first-order interception). False raises NotImplementedError.
+        direct: True: first-order interception only (CARIBU's ray casting). False: the
+            light reflected and transmitted by the leaves and stems (each label's .opt
+            species: sup optics on the upper face, inf on the lower, a stem's
+            reflectance on both) is carried through skyleaf's bounces until no label
+            changes by more than ``scatter_tol``, CARIBU's radiosity answered by
+            skyleaf's transport rather than by Canestra's.
         infinite: must agree with ``pattern`` when given (CARIBU's flag).
         samples: sample points per triangle (skyleaf's --samples; 1 = centroid).
         per_triangle: also return CARIBU's raw per-triangle lists under "raw".
+        soil: direct=False: a Lambertian soil of the .opt's ``s`` reflectance takes part
+            (skyleaf's ground plane: lit and shaded by the scene, the tile's under a
+            pattern); False: a black soil.
+        soil_z: its height in the scene unit (default 0, or the scene's lowest point
+            when that is below 0).
+        scatter_rays, bounces, scatter_tol, soil_cells: the transport's knobs
+            (--scatter-rays, --bounces, --scatter-tol, --ground-cells; the soil's
+            cells each cast 1024 rays, so 32 x 32 cells, not the command's 256).
 
     Returns:
         ``{"Eabs", "Ei", "Ei_sup", "Ei_inf", "area"}``, each ``{label: value}`` with the
         label as an int; irradiances per m2 in the lights' unit, areas in m2 (see the
-        module's docstring for each convention and its CARIBU source).
+        module's docstring for each convention and its CARIBU source). With several
+        .opt files, one such dict per band: ``{band: {...}}``, as CaribuScene.run.
+        direct=False adds ``"summary"``: skyleaf's scattering summary (bounces, each
+        band's energy balance).
     """
-    if not direct:
-        raise NotImplementedError(
-            f"skyleaf.caribu.run(direct=False): scattering is not in the Python front end yet (issue {SCATTERING_ISSUE})")
     if infinite is not None and bool(infinite) != (pattern is not None):
         raise ValueError("infinite=True needs a pattern (CARIBU: 'infinite canopy illumination needs a pattern'), "
                          "and a pattern makes the canopy infinite")
     can = _scene_of(scene, unit, pattern)
     sky = _sky_of(lights)
+    opts = _opt_paths(opt)
+    if not direct:
+        if not opts:
+            raise ValueError("direct=False needs opt=: the .opt file(s) give what the labels reflect and transmit")
+        return _run_scattered(can, sky, opts, samples, per_triangle, soil, soil_z, scatter_rays, bounces,
+                              scatter_tol, soil_cells)
     result = _score(can.scene, sky, samples=samples, sides="two")
     area = _areas_m2(can.scene)
     with np.errstate(divide="ignore", invalid="ignore"):
         ei_sup = np.where(area > 0, result.triangles["flux_front_w"] / area, 0.0)
         ei_inf = np.where(area > 0, result.triangles["flux_back_w"] / area, 0.0)
     labels = len(can.label)
-    if opt is None:
+    if not opts:
         rho = np.full(labels, DEFAULT_MATERIAL[0])
         tau = np.full(labels, DEFAULT_MATERIAL[1])
-        rho_sup, tau_sup, rho_inf, tau_inf = rho, tau, rho, tau
-    else:
-        _, _, rho_sup, tau_sup, rho_inf, tau_inf = _skyleaf.caribu_label_optics(
-            np.ascontiguousarray(can.label, dtype=np.int64), os.fspath(opt))
+        return _caribu_out(can, area, ei_sup, ei_inf, None, (rho, tau, rho, tau), per_triangle)
+    outs = {}
+    for path in opts:
+        band, _, rho_sup, tau_sup, rho_inf, tau_inf = _skyleaf.caribu_label_optics(
+            np.ascontiguousarray(can.label, dtype=np.int64), path)
+        outs[band] = _caribu_out(can, area, ei_sup, ei_inf, None, (rho_sup, tau_sup, rho_inf, tau_inf), per_triangle)
+    return outs[next(iter(outs))] if len(outs) == 1 else outs
+
+
+def _caribu_out(can: CanScene, area: np.ndarray, ei_sup: np.ndarray, ei_inf: np.ndarray,
+                eabs: Optional[np.ndarray], optics: tuple, per_triangle: bool) -> Dict[str, Any]:
+    """CARIBU's per-label dict from per-triangle Ei_sup, Ei_inf (and Eabs, when the
+    transport gives it; else from the faces' absorptances)."""
+    rho_sup, tau_sup, rho_inf, tau_inf = optics
     tl = can.triangle_label
-    alpha_sup = (1.0 - rho_sup - tau_sup)[tl]
-    alpha_inf = (1.0 - rho_inf - tau_inf)[tl]
+    labels = len(can.label)
+    if eabs is None:
+        eabs = (1.0 - rho_sup - tau_sup)[tl] * ei_sup + (1.0 - rho_inf - tau_inf)[tl] * ei_inf
     alpha_mean = (1.0 - (rho_sup + tau_sup + rho_inf + tau_inf) / 2.0)[tl]
-    eabs = alpha_sup * ei_sup + alpha_inf * ei_inf
     ei = np.where(alpha_mean != 0, eabs / np.where(alpha_mean != 0, alpha_mean, 1.0), eabs)
     keys = [int(k) for k in can.label]
     out: Dict[str, Any] = {}
@@ -261,3 +326,42 @@ def run(scene: Any, lights: Any = ((1.0, (0.0, 0.0, -1.0)),), *, pattern: Option
                       for name, values in (("Eabs", eabs), ("Ei", ei), ("Ei_sup", ei_sup), ("Ei_inf", ei_inf),
                                            ("area", area))}
     return out
+
+
+def _run_scattered(can: CanScene, sky: Sky, opts: Sequence[str], samples: int, per_triangle: bool, soil: bool,
+                   soil_z: Optional[float], scatter_rays: int, bounces: int, scatter_tol: float,
+                   soil_cells: int) -> Dict[str, Any]:
+    """One scattering run per .opt (each band in the lights' full power, as CARIBU lights
+    each band; one optics file of several bands of share 1 would be refused)."""
+    area = _areas_m2(can.scene)
+    outs = {}
+    for opt in opts:
+        optics, ((band, rho_sup, tau_sup, rho_inf, tau_inf),) = _scatter_optics(can, [opt])
+        band_sky, ground_plane = sky, False
+        if soil:
+            lowest = float(can.scene.vertices[:, 2].min())
+            ground_plane = min(0.0, lowest) if soil_z is None else float(soil_z) * _unit_m(can.unit)
+            band_sky = Sky(_skyleaf.caribu_sky_with_albedo(sky._native, float(optics["ground"][band])))
+        else:
+            optics["ground"] = {band: 0.0}
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "caribu_optics.json")
+            with open(path, "w") as f:
+                json.dump(optics, f)
+            result = _score(can.scene, band_sky, samples=samples, sides="two", optics=path, scatter_rays=scatter_rays,
+                            bounces=bounces, scatter_tol=scatter_tol, ground_plane=ground_plane,
+                            ground_cells=soil_cells)
+        front, back = result.face_incident[band]
+        absorbed = result.triangles[band.replace("-", "_") + "_absorbed_w"]
+        safe = np.where(area > 0, area, 1.0)
+        ei_sup = np.where(area > 0, front / safe, 0.0)
+        ei_inf = np.where(area > 0, back / safe, 0.0)
+        eabs = np.where(area > 0, absorbed / safe, 0.0)
+        out = _caribu_out(can, area, ei_sup, ei_inf, eabs, (rho_sup, tau_sup, rho_inf, tau_inf), per_triangle)
+        out["summary"] = result.summary.get("scattering", {})
+        outs[band] = out
+    return outs[next(iter(outs))] if len(outs) == 1 else outs
+
+
+def _unit_m(unit: str) -> float:
+    return {"m": 1.0, "cm": 0.01, "mm": 0.001}[unit]

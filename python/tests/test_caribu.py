@@ -144,11 +144,70 @@ def test_a_sky_written_as_light_reads_back_equal(tmp_path):
     assert list(back.lights["kind"] == "ground") == list(sky.lights["kind"] == "ground")
 
 
-def test_direct_false_is_not_available_yet(files):
-    with pytest.raises(NotImplementedError, match="#14"):
+def test_direct_false_needs_optics_and_infinite_a_pattern(files):
+    with pytest.raises(ValueError, match="direct=False needs opt="):
         caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", direct=False)
     with pytest.raises(ValueError, match="pattern"):
         caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", infinite=True)
+
+
+BLACK_OPT = "n 1\ns d 0\ne d 0   d 0 0  d 0 0\n"
+
+
+@pytest.mark.parametrize("pattern", [None, "filter.8"])
+def test_direct_false_with_black_leaves_and_soil_is_the_direct_answer(files, tmp_path, pattern):
+    opt = tmp_path / "black.opt"
+    opt.write_text(BLACK_OPT)
+    pattern = files / pattern if pattern else None
+    can = caribu.read_can(files / "filterT.can", unit="cm", pattern=pattern)
+    direct = caribu.run(can, files / "Turtle16uoc.light", opt=opt, pattern=pattern)
+    scattered = caribu.run(can, files / "Turtle16uoc.light", opt=opt, pattern=pattern, direct=False)
+    for name in ("Eabs", "Ei", "Ei_sup", "Ei_inf", "area"):
+        assert scattered[name][FILTER_LABEL] == pytest.approx(direct[name][FILTER_LABEL], rel=1e-12, abs=1e-15), name
+    assert scattered["summary"]["bands"]["black"]["bounces"] == [] or all(
+        b["shot_w"] == 0.0 for b in scattered["summary"]["bands"]["black"]["bounces"])
+
+
+@pytest.mark.parametrize("pattern", [None, "filter.8"])
+def test_direct_false_adds_the_scattered_light_and_conserves_energy(files, pattern):
+    pattern = files / pattern if pattern else None
+    can = caribu.read_can(files / "filterT.can", unit="cm", pattern=pattern)
+    direct = caribu.run(can, files / "Turtle16uoc.light", opt=files / "par.opt", pattern=pattern)
+    out = caribu.run(can, files / "Turtle16uoc.light", opt=files / "par.opt", pattern=pattern, direct=False)
+    black_soil = caribu.run(can, files / "Turtle16uoc.light", opt=files / "par.opt", pattern=pattern, direct=False,
+                            soil=False)
+    for name in ("Eabs", "Ei", "Ei_sup", "Ei_inf"):
+        assert out[name][FILTER_LABEL] > direct[name][FILTER_LABEL], name
+        assert black_soil[name][FILTER_LABEL] >= direct[name][FILTER_LABEL] - 1e-15, name
+    # The soil (s = 0.15) lights the lower faces: more there than with a black soil.
+    assert out["Ei_inf"][FILTER_LABEL] > black_soil["Ei_inf"][FILTER_LABEL]
+    # Energy: what the lights brought is absorbed by the label and the soil, escapes or
+    # is still in flight, to rounding; the label's Eabs x area is the leaves' absorbed.
+    energy = out["summary"]["bands"]["par"]["energy"]
+    assert energy["balance_error"] < 1e-9
+    assert out["summary"]["bands"]["par"]["converged"]
+    total = energy["absorbed_leaves_w"] + energy["absorbed_other_w"] + energy["absorbed_ground_w"] + \
+        energy["escaped_sky_w"] + energy["in_flight_w"]
+    assert total == pytest.approx(energy["incident_w"], rel=1e-9)
+    absorbed = out["Eabs"][FILTER_LABEL] * out["area"][FILTER_LABEL]
+    assert absorbed == pytest.approx(energy["absorbed_leaves_w"], rel=1e-9)
+    # Eabs is at most (1 - rho - tau) of all that arrives on both faces (par.opt species 1).
+    assert out["Eabs"][FILTER_LABEL] == pytest.approx(
+        0.85 * (out["Ei_sup"][FILTER_LABEL] + out["Ei_inf"][FILTER_LABEL]), rel=1e-9)
+
+
+def test_several_opt_files_give_one_answer_per_band(files):
+    out = caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", pattern=files / "filter.8",
+                     opt=[files / "par.opt", files / "nir.opt"], direct=False)
+    assert set(out) == {"par", "nir"}
+    # NIR leaves scatter far more than PAR ones: more light reaches the lower faces.
+    assert out["nir"]["Ei_inf"][FILTER_LABEL] > out["par"]["Ei_inf"][FILTER_LABEL]
+    alone = caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", pattern=files / "filter.8",
+                       opt=files / "par.opt", direct=False)
+    assert alone["Ei"] == out["par"]["Ei"]
+    direct = caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", opt=[files / "par.opt",
+                                                                                        files / "nir.opt"])
+    assert set(direct) == {"par", "nir"} and direct["par"]["Ei"] == direct["nir"]["Ei"]
 
 
 @pytest.mark.parametrize("name, good, bad, line", [

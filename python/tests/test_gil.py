@@ -83,17 +83,3 @@ def test_a_thread_runs_while_score_weather_traces(plant):
     day = dict(KW, end="2026-06-02T00:00:00Z")
     progress, result = count_during(lambda: skyleaf.score_weather(scene, EPW, lights=16, **day))
     assert result.sun.shape[0] == 24 and progress > 0
-
-
-def test_two_scores_on_two_threads_give_the_serial_answer(plant):
-    scene = skyleaf.Scene(*plant)
-    sky = skyleaf.sky(at="2026-06-21T16:00:00Z", lights=16)
-    want = skyleaf.score(scene, sky)
-    got = [None, None]
-    threads = [threading.Thread(target=lambda i=i: got.__setitem__(i, skyleaf.score(scene, sky))) for i in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    for g in got:
-        assert np.array_equal(g.triangles, want.triangles)

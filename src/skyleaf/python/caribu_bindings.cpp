@@ -15,6 +15,7 @@
 #include <skyleaf/score/score_settings.h>
 
 #include <nanobind/stl/string.h>
+#include <nlohmann/json.hpp>
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
@@ -123,6 +124,13 @@ void bind_caribu(nb::module_& m) {
     source.origin = name;
     return lights_sky(std::move(source));
   }, nb::arg("text"), nb::arg("name"));
+  // The lights with a sky.json that records `albedo` (what a --ground-plane needs of its
+  // sky): a CARIBU sky has no ground light, and its soil reflects at the .opt's `s`.
+  m.def("caribu_sky_with_albedo", [](const PythonSky& sky, double albedo) {
+    PythonSky s = lights_sky(sky.source);
+    s.source.summary_json = "{\"inputs\": {\"albedo\": " + nlohmann::json(albedo).dump() + ", \"ground\": \"none\"}}";
+    return s;
+  }, nb::arg("sky"), nb::arg("albedo"));
   m.def("caribu_write_lights", [](const PythonSky& sky, const std::string& path) {
     write_caribu_lights(path, sky.source.lights);
   }, nb::arg("sky"), nb::arg("path"));

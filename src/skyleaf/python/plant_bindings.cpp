@@ -21,6 +21,7 @@
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
 #include <cmath>
@@ -121,6 +122,8 @@ struct PythonResult {
   std::vector<std::pair<std::string, nb::object>> leaf_columns;
   std::string summary_json;
   double trace_seconds = 0.0;
+  /// With optics, per band: each triangle's front and back incident power, W.
+  std::vector<std::pair<std::string, std::pair<std::vector<double>, std::vector<double>>>> face_incident;
 };
 
 // The leaves table's columns (leaves_csv), as arrays.
@@ -197,8 +200,16 @@ std::vector<std::pair<std::string, nb::object>> leaf_columns(const PlantScore& s
   return c;
 }
 
+// The ground plane the Python score takes (--ground-plane [Z], --ground-cells N,
+// --ground-samples K; its Lambertian mode): none unless `plane`.
+struct GroundPlaneRequest {
+  bool plane = false;
+  std::optional<double> z_m;
+  int cells = 256, samples = 2;
+};
+
 PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, const std::string& sides,
-                   const std::string& receivers, const ScatterRequest& scatter) {
+                   const std::string& receivers, const ScatterRequest& scatter, const GroundPlaneRequest& ground) {
   ScoreSettings settings;  // the CLI's --samples, --sides and --receivers, checked as it checks them
   settings.samples = samples;
   settings.sides = sides;
@@ -206,6 +217,12 @@ PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, 
   ScoreOptions options = resolve_score_settings(settings);
   options.instances = scene.instances;  // a scene file's receiving copies (--instances)
   options.scatter = resolve_scatter_request(scatter);  // --optics and its knobs, as the CLI resolves them
+  if (ground.plane) {  // checked by ground_grid as the CLI's flags are
+    options.ground_plane = GroundPlaneOptions{};
+    options.ground_plane->z_m = ground.z_m;
+    options.ground_plane->cells_long_side = ground.cells;
+    options.ground_plane->samples_per_side = ground.samples;
+  }
   PlantScore s;
   std::vector<std::pair<std::string, std::vector<double>>> faces;
   PythonResult r;
@@ -215,6 +232,15 @@ PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, 
     const std::vector<uint8_t> receiver = plant_receivers(scene.plant, options);
     s = trace_plant(scene.plant, receiver, sky.source, options);
     faces = face_properties(s);
+    if (s.scatter)  // per face, the light arriving (direct + scattered), for CARIBU's Ei_sup and Ei_inf
+      for (const BandTransport& b : s.scatter->bands) {
+        std::vector<double> front, back;
+        for (std::size_t t = 0; t < b.triangles.size(); ++t) {
+          front.push_back(s.receiver[t] ? b.triangles[t].front.incident_w() : 0.0);
+          back.push_back(s.receiver[t] ? b.triangles[t].back.incident_w() : 0.0);
+        }
+        r.face_incident.emplace_back(b.band, std::make_pair(std::move(front), std::move(back)));
+      }
     r.summary_json = score_summary_json(s, sky.source, options, 0.0);
     r.trace_seconds = s.seconds.trace;
   }
@@ -265,18 +291,28 @@ void bind_plant(nb::module_& m) {
       .def_ro("triangle_columns", &PythonResult::triangle_columns)
       .def_ro("leaf_columns", &PythonResult::leaf_columns)
       .def_ro("summary_json", &PythonResult::summary_json)
-      .def_ro("trace_seconds", &PythonResult::trace_seconds);
+      .def_ro("trace_seconds", &PythonResult::trace_seconds)
+      .def_prop_ro("face_incident", [](const PythonResult& r) {
+        nb::dict d;
+        for (const auto& [band, faces] : r.face_incident)
+          d[band.c_str()] = nb::make_tuple(to_numpy(std::vector<double>(faces.first)),
+                                           to_numpy(std::vector<double>(faces.second)));
+        return d;
+      });
 
   m.def("score",
         [](const PythonScene& scene, const PythonSky& sky, int samples, const std::string& sides,
            const std::string& receivers, std::optional<std::string> optics, std::optional<int> bounces,
-           std::optional<double> scatter_tol, std::optional<int> scatter_rays) {
+           std::optional<double> scatter_tol, std::optional<int> scatter_rays, bool ground_plane,
+           std::optional<double> ground_z, int ground_cells, int ground_samples) {
           return score(scene, sky, samples, sides, receivers,
-                       ScatterRequest{std::move(optics), bounces, scatter_tol, scatter_rays});
+                       ScatterRequest{std::move(optics), bounces, scatter_tol, scatter_rays},
+                       GroundPlaneRequest{ground_plane, ground_z, ground_cells, ground_samples});
         },
         nb::arg("scene"), nb::arg("sky"), nb::arg("samples"), nb::arg("sides"), nb::arg("receivers"),
         nb::arg("optics").none(), nb::arg("bounces").none(), nb::arg("scatter_tol").none(),
-        nb::arg("scatter_rays").none());
+        nb::arg("scatter_rays").none(), nb::arg("ground_plane") = false, nb::arg("ground_z").none() = nb::none(),
+        nb::arg("ground_cells") = 256, nb::arg("ground_samples") = 2);
 }
 
 }  // namespace skyleaf::python
