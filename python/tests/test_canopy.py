@@ -114,3 +114,21 @@ def test_canopy_scenes_refuse_what_the_command_refuses(maize, field):
     scene = skyleaf.Scene.from_scene_file(field)
     with pytest.raises(ValueError, match="cannot be moved"):
         scene.update_vertices(scene.vertices)
+
+
+@pytest.mark.parametrize("optics", [False, True])
+def test_a_ground_plane_equals_the_command(cli, maize, tmp_path, optics):
+    out = tmp_path / "out"
+    extra = []
+    kwargs = {}
+    if optics:
+        path = tmp_path / "optics.csv"
+        path.write_text("kind,band,leaves,side,reflectance,transmittance\nband,par,,,,\nsurface,par,.*,,typical,\n")
+        extra = ["--optics", str(path), "--scatter-rays", "8"]
+        kwargs = dict(optics=path, scatter_rays=8)
+    subprocess.run([str(cli), "score", str(maize), *SKY_ARGS, "--ground-plane", "--ground-cells", "32", *extra,
+                    "-o", str(out), "-q"], check=True)
+    r = skyleaf.score(skyleaf.Scene.from_file(maize), sky(), ground_plane=True, ground_cells=32, **kwargs)
+    assert_equals_the_commands_files(r, out, "maize")
+    with pytest.raises(ValueError, match="--ground-cells"):
+        skyleaf.score(skyleaf.Scene.from_file(maize), sky(), ground_plane=True, ground_cells=0)
