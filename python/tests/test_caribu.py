@@ -277,3 +277,47 @@ def test_run_equals_skyleaf_score_on_the_command_line(cli, files, tmp_path):
                                rtol=1e-12, atol=1e-18)
     np.testing.assert_allclose(np.array(res["raw"]["Ei_inf"][FILTER_LABEL]) * area, faces["flux_back_w"],
                                rtol=1e-12, atol=1e-18)
+
+
+def caribu_almost_equal(value, want, places):
+    """nose's assert_almost_equal(value, want, places), as CARIBU's tests use it."""
+    assert round(abs(value - want), places) == 0, (value, want, places)
+
+
+TRIANGLE_MATERIAL_OPT = "n 1\ns d 0.2\ne d 0.06   d 0.06 0.04  d 0.06 0.04\n"  # (0.06, 0.04) on both faces
+
+
+def flat_triangle(z):
+    r2 = 2.0 ** 0.5
+    return [(0.0, 0.0, z), (r2, 0.0, z), (0.0, r2, z)]
+
+
+def test_radiosity_figures_of_caribus_own_tests(tmp_path):
+    """openalea/caribu test/test_simple_triangle.py, radiosity without a soil (caribu.py
+    ``radiosity``): two unit triangles 1e-5 apart under 100 from the zenith, material
+    (0.06, 0.04): lower Ei 4, Eabs 3.6 (1 decimal), upper Ei 100, Eabs 90; and the stack of
+    two such pairs at z = 0.25 and 0.75: Ei 100, 4, 0.1 (1 decimal), 0 from the top. Here
+    by skyleaf's transport with a black soil (soil=False), to CARIBU's own tolerances."""
+    opt = tmp_path / "leaf.opt"
+    opt.write_text(TRIANGLE_MATERIAL_OPT)
+    lower, upper = 100001001000, 100001001001
+    scene = {lower: [flat_triangle(0.0)], upper: [flat_triangle(1e-5)]}
+    r = caribu.run(scene, [(100, (0, 0, -1))], opt=opt, direct=False, soil=False)
+    caribu_almost_equal(r["area"][lower], 1, 3)
+    caribu_almost_equal(r["Eabs"][lower], 3.6, 1)
+    caribu_almost_equal(r["Ei"][lower], 4, 0)
+    caribu_almost_equal(r["Eabs"][upper], 90, 0)
+    caribu_almost_equal(r["Ei"][upper], 100, 0)
+    # What reaches the lower one is what the upper transmits (tau = 0.04), times the
+    # series of reflections between the two: 4 (1 + 0.06^2 + ...) to the transport's rays.
+    assert r["Ei"][lower] == pytest.approx(4.0 / (1 - 0.06 ** 2), rel=2e-3)
+
+    labels = [100001001000 + i for i in range(4)]
+    stack = {labels[0]: [flat_triangle(0.25)], labels[1]: [flat_triangle(0.25 + 1e-5)],
+             labels[2]: [flat_triangle(0.75)], labels[3]: [flat_triangle(0.75 + 1e-5)]}
+    r = caribu.run(stack, [(100, (0, 0, -1))], opt=opt, direct=False, soil=False)
+    lower1, upper1, lower2, upper2 = labels
+    caribu_almost_equal(r["Ei"][upper2], 100, 0)
+    caribu_almost_equal(r["Ei"][lower2], 4, 0)
+    caribu_almost_equal(r["Ei"][upper1], 0.1, 1)
+    caribu_almost_equal(r["Ei"][lower1], 0, 0)
