@@ -63,7 +63,9 @@ class Scene:
     a leaf is named ``leaf_names[id]`` (a mapping id -> name, or a sequence indexed by
     id) or ``"leaf_<id>"``, and reported under its id, as a PLY file's ``leaf_id`` is.
     Every triangle is kept, so the per-triangle results line up with ``triangles``
-    (zero-area triangles receive nothing). Or read a file with Scene.from_file().
+    (zero-area triangles receive nothing). Or read a plant with Scene.from_file() (also as
+    the tile of a periodic field) or a scene file of meshes and instances with
+    Scene.from_scene_file().
 
     ``refit``: how update_vertices() updates the BVH. False (default): it is rebuilt
     (Embree's MEDIUM quality, the command's), so results equal a new Scene of the moved
