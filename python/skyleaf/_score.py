@@ -15,7 +15,9 @@ from ._sky import Sky
 def _table(columns) -> np.ndarray:
     """A structured array from (name, values) columns of equal length."""
     arrays = [(name, np.asarray(values)) for name, values in columns]
-    dtype = [(name, "O" if a.dtype.kind in "OU" or name == "name" else a.dtype) for name, a in arrays]
+    # red_far_red holds None where it has no value: an object column always, so its
+    # dtype does not depend on the plant.
+    dtype = [(name, "O" if a.dtype.kind in "OU" or name in ("name", "red_far_red") else a.dtype) for name, a in arrays]
     n = len(arrays[0][1]) if arrays else 0
     table = np.empty(n, dtype=dtype)
     for name, a in arrays:
@@ -42,12 +44,17 @@ class Result:
             ``_``) ``B_direct_sun_w``, ``B_direct_sky_w``, ``B_direct_ground_w``,
             ``B_scattered_w``, ``B_incident_w``, ``B_absorbed_w``,
             ``B_scattered_error_w``, then ``par_absorbed_umol_s`` for a band ``par`` and
-            ``red_far_red`` when both ``red`` and ``far-red`` have wavelength ranges (NaN
-            where no far-red reaches the leaf: the table's empty cell).
+            ``red_far_red`` when both ``red`` and ``far-red`` have wavelength ranges: the
+            photon ratio as a float, or None where no far-red reaches the leaf (the
+            command leaves that cell of leaves.csv empty; no result holds NaN or Inf),
+            so an object column: ``np.array(r.leaves["red_far_red"], dtype=float)``
+            turns the Nones into NaN when that is wanted.
         summary: the summary.json content as a dict (inputs, counts, seconds, totals;
             with ``optics`` also ``optics`` and ``scattering``, the latter with each
             band's bounces and energy balance).
         trace_seconds: wall time of the ray tracing alone, s.
+        face_incident: with ``optics``, per band name, ``(front_w, back_w)``: each
+            triangle's incident power (direct + scattered) per face, W.
 
     In the paper's relative mode the fluxes are in Lz sr m2, not W (see summary["units"]).
     """
@@ -57,6 +64,9 @@ class Result:
         self.leaves: np.ndarray = _table(native.leaf_columns)
         self.summary: dict = json.loads(native.summary_json)
         self.trace_seconds: float = native.trace_seconds
+        #: With optics: per band, (front_w, back_w) per triangle, the power arriving on
+        #: each face, direct and scattered (0 for non-receivers).
+        self.face_incident: dict = dict(native.face_incident)
 
     # The per-triangle parts by their short names.
     @property
@@ -97,7 +107,8 @@ class Result:
 
 def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receivers: Optional[str] = None,
           optics: Union[str, os.PathLike, None] = None, bounces: Optional[int] = None,
-          scatter_tol: Optional[float] = None, scatter_rays: Optional[int] = None) -> Result:
+          scatter_tol: Optional[float] = None, scatter_rays: Optional[int] = None,
+          ground_plane: Union[bool, float] = False, ground_cells: int = 256, ground_samples: int = 2) -> Result:
     """Traces ``scene`` under ``sky``: what ``skyleaf score`` computes, as arrays.
 
     Args:
@@ -113,6 +124,14 @@ def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receiver
             this share (default 1e-3; --scatter-tol).
         scatter_rays: with ``optics``, rays per face, traced once (default 64;
             --scatter-rays).
+        ground_plane: True, or a height z in metres (--ground-plane [Z]): a horizontal
+            Lambertian ground plane under the plant (docs/ground.md) at the mesh's lowest
+            point (or z), lit by the sky and shaded by the plant, that lights the leaves in
+            place of the sky's ground light (at the sky's albedo; with ``optics``, at the
+            optics file's ground albedo, as part of the scattering). Under a periodic
+            scene it is the tile's. The sky must record its albedo (a skyleaf.sky()).
+        ground_cells: cells along the plane's longer side (--ground-cells).
+        ground_samples: k x k points per cell (--ground-samples).
 
     The GIL is released while tracing; Embree and TBB use every core. Results are the
     same bit for bit for any thread count, and equal the command's files.
@@ -130,4 +149,7 @@ def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receiver
                                  None if optics is None else os.fspath(optics),
                                  None if bounces is None else int(bounces),
                                  None if scatter_tol is None else float(scatter_tol),
-                                 None if scatter_rays is None else int(scatter_rays)))
+                                 None if scatter_rays is None else int(scatter_rays),
+                                 ground_plane is not False,
+                                 None if isinstance(ground_plane, bool) else float(ground_plane),
+                                 int(ground_cells), int(ground_samples)))

@@ -144,11 +144,70 @@ def test_a_sky_written_as_light_reads_back_equal(tmp_path):
     assert list(back.lights["kind"] == "ground") == list(sky.lights["kind"] == "ground")
 
 
-def test_direct_false_is_not_available_yet(files):
-    with pytest.raises(NotImplementedError, match="#14"):
+def test_direct_false_needs_optics_and_infinite_a_pattern(files):
+    with pytest.raises(ValueError, match="direct=False needs opt="):
         caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", direct=False)
     with pytest.raises(ValueError, match="pattern"):
         caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", infinite=True)
+
+
+BLACK_OPT = "n 1\ns d 0\ne d 0   d 0 0  d 0 0\n"
+
+
+@pytest.mark.parametrize("pattern", [None, "filter.8"])
+def test_direct_false_with_black_leaves_and_soil_is_the_direct_answer(files, tmp_path, pattern):
+    opt = tmp_path / "black.opt"
+    opt.write_text(BLACK_OPT)
+    pattern = files / pattern if pattern else None
+    can = caribu.read_can(files / "filterT.can", unit="cm", pattern=pattern)
+    direct = caribu.run(can, files / "Turtle16uoc.light", opt=opt, pattern=pattern)
+    scattered = caribu.run(can, files / "Turtle16uoc.light", opt=opt, pattern=pattern, direct=False)
+    for name in ("Eabs", "Ei", "Ei_sup", "Ei_inf", "area"):
+        assert scattered[name][FILTER_LABEL] == pytest.approx(direct[name][FILTER_LABEL], rel=1e-12, abs=1e-15), name
+    assert scattered["summary"]["bands"]["black"]["bounces"] == [] or all(
+        b["shot_w"] == 0.0 for b in scattered["summary"]["bands"]["black"]["bounces"])
+
+
+@pytest.mark.parametrize("pattern", [None, "filter.8"])
+def test_direct_false_adds_the_scattered_light_and_conserves_energy(files, pattern):
+    pattern = files / pattern if pattern else None
+    can = caribu.read_can(files / "filterT.can", unit="cm", pattern=pattern)
+    direct = caribu.run(can, files / "Turtle16uoc.light", opt=files / "par.opt", pattern=pattern)
+    out = caribu.run(can, files / "Turtle16uoc.light", opt=files / "par.opt", pattern=pattern, direct=False)
+    black_soil = caribu.run(can, files / "Turtle16uoc.light", opt=files / "par.opt", pattern=pattern, direct=False,
+                            soil=False)
+    for name in ("Eabs", "Ei", "Ei_sup", "Ei_inf"):
+        assert out[name][FILTER_LABEL] > direct[name][FILTER_LABEL], name
+        assert black_soil[name][FILTER_LABEL] >= direct[name][FILTER_LABEL] - 1e-15, name
+    # The soil (s = 0.15) lights the lower faces: more there than with a black soil.
+    assert out["Ei_inf"][FILTER_LABEL] > black_soil["Ei_inf"][FILTER_LABEL]
+    # Energy: what the lights brought is absorbed by the label and the soil, escapes or
+    # is still in flight, to rounding; the label's Eabs x area is the leaves' absorbed.
+    energy = out["summary"]["bands"]["par"]["energy"]
+    assert energy["balance_error"] < 1e-9
+    assert out["summary"]["bands"]["par"]["converged"]
+    total = energy["absorbed_leaves_w"] + energy["absorbed_other_w"] + energy["absorbed_ground_w"] + \
+        energy["escaped_sky_w"] + energy["in_flight_w"]
+    assert total == pytest.approx(energy["incident_w"], rel=1e-9)
+    absorbed = out["Eabs"][FILTER_LABEL] * out["area"][FILTER_LABEL]
+    assert absorbed == pytest.approx(energy["absorbed_leaves_w"], rel=1e-9)
+    # Eabs is at most (1 - rho - tau) of all that arrives on both faces (par.opt species 1).
+    assert out["Eabs"][FILTER_LABEL] == pytest.approx(
+        0.85 * (out["Ei_sup"][FILTER_LABEL] + out["Ei_inf"][FILTER_LABEL]), rel=1e-9)
+
+
+def test_several_opt_files_give_one_answer_per_band(files):
+    out = caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", pattern=files / "filter.8",
+                     opt=[files / "par.opt", files / "nir.opt"], direct=False)
+    assert set(out) == {"par", "nir"}
+    # NIR leaves scatter far more than PAR ones: more light reaches the lower faces.
+    assert out["nir"]["Ei_inf"][FILTER_LABEL] > out["par"]["Ei_inf"][FILTER_LABEL]
+    alone = caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", pattern=files / "filter.8",
+                       opt=files / "par.opt", direct=False)
+    assert alone["Ei"] == out["par"]["Ei"]
+    direct = caribu.run(files / "filterT.can", files / "zenith.light", unit="cm", opt=[files / "par.opt",
+                                                                                        files / "nir.opt"])
+    assert set(direct) == {"par", "nir"} and direct["par"]["Ei"] == direct["nir"]["Ei"]
 
 
 @pytest.mark.parametrize("name, good, bad, line", [
@@ -218,3 +277,47 @@ def test_run_equals_skyleaf_score_on_the_command_line(cli, files, tmp_path):
                                rtol=1e-12, atol=1e-18)
     np.testing.assert_allclose(np.array(res["raw"]["Ei_inf"][FILTER_LABEL]) * area, faces["flux_back_w"],
                                rtol=1e-12, atol=1e-18)
+
+
+def caribu_almost_equal(value, want, places):
+    """nose's assert_almost_equal(value, want, places), as CARIBU's tests use it."""
+    assert round(abs(value - want), places) == 0, (value, want, places)
+
+
+TRIANGLE_MATERIAL_OPT = "n 1\ns d 0.2\ne d 0.06   d 0.06 0.04  d 0.06 0.04\n"  # (0.06, 0.04) on both faces
+
+
+def flat_triangle(z):
+    r2 = 2.0 ** 0.5
+    return [(0.0, 0.0, z), (r2, 0.0, z), (0.0, r2, z)]
+
+
+def test_radiosity_figures_of_caribus_own_tests(tmp_path):
+    """openalea/caribu test/test_simple_triangle.py, radiosity without a soil (caribu.py
+    ``radiosity``): two unit triangles 1e-5 apart under 100 from the zenith, material
+    (0.06, 0.04): lower Ei 4, Eabs 3.6 (1 decimal), upper Ei 100, Eabs 90; and the stack of
+    two such pairs at z = 0.25 and 0.75: Ei 100, 4, 0.1 (1 decimal), 0 from the top. Here
+    by skyleaf's transport with a black soil (soil=False), to CARIBU's own tolerances."""
+    opt = tmp_path / "leaf.opt"
+    opt.write_text(TRIANGLE_MATERIAL_OPT)
+    lower, upper = 100001001000, 100001001001
+    scene = {lower: [flat_triangle(0.0)], upper: [flat_triangle(1e-5)]}
+    r = caribu.run(scene, [(100, (0, 0, -1))], opt=opt, direct=False, soil=False)
+    caribu_almost_equal(r["area"][lower], 1, 3)
+    caribu_almost_equal(r["Eabs"][lower], 3.6, 1)
+    caribu_almost_equal(r["Ei"][lower], 4, 0)
+    caribu_almost_equal(r["Eabs"][upper], 90, 0)
+    caribu_almost_equal(r["Ei"][upper], 100, 0)
+    # What reaches the lower one is what the upper transmits (tau = 0.04), times the
+    # series of reflections between the two: 4 (1 + 0.06^2 + ...) to the transport's rays.
+    assert r["Ei"][lower] == pytest.approx(4.0 / (1 - 0.06 ** 2), rel=2e-3)
+
+    labels = [100001001000 + i for i in range(4)]
+    stack = {labels[0]: [flat_triangle(0.25)], labels[1]: [flat_triangle(0.25 + 1e-5)],
+             labels[2]: [flat_triangle(0.75)], labels[3]: [flat_triangle(0.75 + 1e-5)]}
+    r = caribu.run(stack, [(100, (0, 0, -1))], opt=opt, direct=False, soil=False)
+    lower1, upper1, lower2, upper2 = labels
+    caribu_almost_equal(r["Ei"][upper2], 100, 0)
+    caribu_almost_equal(r["Ei"][lower2], 4, 0)
+    caribu_almost_equal(r["Ei"][upper1], 0.1, 1)
+    caribu_almost_equal(r["Ei"][lower1], 0, 0)
