@@ -127,16 +127,16 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
   const std::optional<GroundPlaneOptions> ground_plane = resolve_ground_flags(a.ground, app);  // it may hold the plant
   check_scene_flags(a, app);
   if (!a.weather.file.empty()) {
-    if (const std::string flag = given_scatter_flag(app); !flag.empty())
-      throw InputError(flag + " does not go with --weather yet: the scattering runs under a fixed sky (--sky or sky "
-                              "flags)");
     if (!a.caribu.light.empty() || !a.caribu.pattern.empty())
       throw InputError("--light and --pattern do not go with --weather: the weather file gives the sky");
     require_plant_files(a.plants);
     if (!a.sky_dir.empty()) throw InputError("--sky does not go with --weather: the weather file gives the sky");
     if (app.count("--fisheye") > 0) throw InputError("--fisheye does not go with --weather yet: score a fixed sky (--sky or sky flags)");
     if (a.ground.plane) throw InputError("--ground-plane does not go with --weather yet: score a fixed sky (--sky or sky flags)");
-    run_weather_score({a.plants, a.scene, a.instances, a.sensors}, a.weather, a.sky, a.scoring, a.output, a.quiet, app, out);
+    std::optional<ScatterSettings> scatter = resolve_scatter_flags(a.scatter, app);  // read before any work
+    if (scatter) check_scatter_knobs(*scatter);
+    run_weather_score({a.plants, a.scene, a.instances, a.sensors, scatter}, a.weather, a.sky, a.scoring, a.output,
+                      a.quiet, app, out);
     return;
   }
   refuse_weather_only_flags(app);

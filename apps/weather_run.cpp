@@ -37,7 +37,8 @@ void run_weather_score(const WeatherInputs& inputs, const WeatherFlags& wf, cons
   ScoreOptions score_options = resolve_score_flags(scoring);
   score_options.instances = inputs.instances;
   const std::vector<std::string> plants = inputs.scene.empty() ? inputs.plants : std::vector<std::string>{inputs.scene};
-  const WeatherRequest request = resolve_weather_flags(wf, sky, score_options, app);
+  WeatherRequest request = resolve_weather_flags(wf, sky, score_options, app);
+  request.options.scatter = inputs.scatter;
   std::optional<SensorInput> sensors;  // read before any work, so a bad file fails fast
   if (!inputs.sensors.empty()) sensors = SensorInput{inputs.sensors, read_sensor_file(inputs.sensors), {}};
   const WeatherSeries weather = read_weather_file(request.file);

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct WeatherInputs {
   std::vector<std::string> plants;
   std::string scene, instances;
   std::string sensors;  ///< --sensors FILE: virtual sensors over the same steps (docs/sensors.md)
+  std::optional<ScatterSettings> scatter;  ///< --optics: the scattered part per step (docs/scattering.md)
 };
 
 /// Runs the weather scoring of the plants or the scene (with --periodic, as the tile of

@@ -115,6 +115,10 @@ TEST(CliScatter, TheMaizeBalancesItsEnergyAndItsLeavesAddUpToTheSummary) {
       EXPECT_NEAR(inc, direct + t.at(i, p + "_scattered_w"), 1e-6 * inc);
       EXPECT_LE(t.at(i, p + "_absorbed_w"), inc * (1.0 + 1e-7));
       EXPECT_GE(t.at(i, p + "_scattered_error_w"), 0.0);
+      const double front = t.at(i, p + "_scattered_front_w"), back = t.at(i, p + "_scattered_back_w");
+      EXPECT_NEAR(front + back, t.at(i, p + "_scattered_w"), 1e-8 * (1e-9 + t.at(i, p + "_scattered_w")));  // 9 digits each
+      EXPECT_GE(front, 0.0);
+      EXPECT_GE(back, 0.0);
       absorbed += t.at(i, p + "_absorbed_w");
       scattered += t.at(i, p + "_scattered_w");
     }
@@ -213,7 +217,6 @@ TEST(CliScatter, BadCombinationsExitTwoWithAClearMessage) {
       {{"--bounces", "3"}, "--bounces sets the scattering: it needs --optics FILE"},
       {{"--scatter-rays", "8"}, "--scatter-rays sets the scattering: it needs --optics FILE"},
       {{"--scatter-tol", "0.01"}, "--scatter-tol sets the scattering: it needs --optics FILE"},
-      {{"--optics", optics, "--weather", dir / "w.csv"}, "--optics does not go with --weather yet"},
       {{"--optics", optics, "--refine", "0.01"}, "--optics does not go with --refine yet"},
       {{"--optics", optics, "--scatter-rays", "0"}, "--scatter-rays 0: give at least 1 ray per face"},
       {{"--optics", optics, "--scatter-tol", "2"}, "--scatter-tol"},

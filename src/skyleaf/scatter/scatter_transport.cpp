@@ -1,6 +1,7 @@
 #include "skyleaf/scatter/scatter_transport.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/scatter/node_optics.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -81,28 +82,6 @@ Operator build_operator(const ScatterRays& r, uint64_t groups, uint64_t group) {
     for (int s = 0; s < kSpecials; ++s) op.special[e][static_cast<std::size_t>(s)] = specials[static_cast<std::size_t>(s)] / in_use;
   }
   return op;
-}
-
-/// Per node: the share absorbed, reflected (leaves the same node) and transmitted
-/// (leaves the other face of the triangle).
-struct NodeOptics {
-  std::vector<double> absorptance, reflectance, transmittance;
-};
-
-NodeOptics node_optics(const ScatterRays& r, const BandOptics& optics) {
-  NodeOptics o;
-  const std::size_t nodes = r.node_count();
-  o.absorptance.assign(nodes, 1.0 - optics.ground_albedo);
-  o.reflectance.assign(nodes, optics.ground_albedo);
-  o.transmittance.assign(nodes, 0.0);
-  for (std::size_t t = 0; t < r.triangle_count; ++t)
-    for (std::size_t s = 0; s < 2; ++s) {
-      const SideOptics& side = s == 0 ? optics.triangles[t].front : optics.triangles[t].back;
-      o.absorptance[2 * t + s] = side.absorptance();
-      o.reflectance[2 * t + s] = side.reflectance;
-      o.transmittance[2 * t + s] = side.transmittance;
-    }
-  return o;
 }
 
 struct Run {
@@ -214,13 +193,7 @@ BandTransport scatter_band(const Mesh& mesh, const ScatterRays& rays, const Band
   const auto start = std::chrono::steady_clock::now();
   SKYLEAF_CHECK_MSG(rays.triangle_count == mesh.triangle_count(), "the ray set is of another mesh");
   SKYLEAF_CHECK(mesh.triangle_leaf.size() == mesh.triangle_count());
-  const std::vector<uint8_t> needed = emitting_nodes(mesh, {optics}, rays.ground);
-  std::vector<uint8_t> has_rays(rays.node_count(), 0);
-  for (uint32_t e : rays.emitters) has_rays[e] = 1;
-  for (std::size_t n = 0; n < needed.size(); ++n)
-    if (needed[n] && !has_rays[n])
-      throw InputError("optics band '" + optics.band + "': node " + std::to_string(n) +
-                       " lets light out but the ray set has no rays from it (build it with every band's optics)");
+  check_rays_cover(mesh, rays, optics);
   if (direct.triangles.size() != mesh.triangle_count())
     throw InputError("direct light: " + std::to_string(direct.triangles.size()) + " triangles, the mesh has " +
                      std::to_string(mesh.triangle_count()));
@@ -284,7 +257,12 @@ BandTransport scatter_band(const Mesh& mesh, const ScatterRays& rays, const Band
   const std::vector<double> leaf_direct = leaves.sum(direct_nodes), leaf_absorbed = leaves.sum(full.absorbed);
   out.leaves.resize(mesh.leaves.size());
   for (std::size_t l = 0; l < mesh.leaves.size(); ++l)
-    out.leaves[l] = {leaf_direct[l], full.leaf_scattered[l], leaf_absorbed[l], 0.0};
+    out.leaves[l] = {leaf_direct[l], full.leaf_scattered[l], leaf_absorbed[l], 0.0, 0.0, 0.0};
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    LeafScatter& leaf = out.leaves[mesh.triangle_leaf[t]];
+    leaf.scattered_front_w += full.scattered[2 * t];
+    leaf.scattered_back_w += full.scattered[2 * t + 1];
+  }
 
   // The groups run exactly the full run's bounces, so their spread is sampling alone.
   uint64_t k_min = std::numeric_limits<uint64_t>::max();

@@ -83,6 +83,9 @@ struct EnergyBalance {
 struct LeafScatter {
   double direct_w = 0.0, scattered_w = 0.0, absorbed_w = 0.0;  ///< both faces of all its triangles
   double error_w = 0.0;  ///< standard error of scattered_w (group spread / √G)
+  /// scattered_w split by face: the front faces of its triangles, and the back faces
+  /// (their sum is scattered_w to rounding).
+  double scattered_front_w = 0.0, scattered_back_w = 0.0;
 };
 
 struct BandTransport {

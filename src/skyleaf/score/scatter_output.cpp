@@ -32,8 +32,8 @@ std::vector<std::string> scatter_leaf_columns(const ScatterScore& sc) {
   std::vector<std::string> names;
   for (const OpticsBand& b : sc.optics.bands) {
     const std::string p = band_column_prefix(b.name);
-    for (const char* c : {"_direct_sun_w", "_direct_sky_w", "_direct_ground_w", "_scattered_w", "_incident_w",
-                          "_absorbed_w", "_scattered_error_w"})
+    for (const char* c : {"_direct_sun_w", "_direct_sky_w", "_direct_ground_w", "_scattered_w", "_scattered_front_w",
+                          "_scattered_back_w", "_incident_w", "_absorbed_w", "_scattered_error_w"})
       names.push_back(p + c);
     if (b.name == "par") names.push_back("par_absorbed_umol_s");
   }
@@ -47,7 +47,7 @@ std::vector<double> scatter_leaf_values(const ScatterScore& sc, const LeafFlux& 
     const LeafScatter& t = sc.bands[b].leaves[l.leaf];
     const double share = sc.shares[b];
     for (double x : {share * l.flux_sun_w, share * l.flux_sky_w, share * l.flux_ground_w, t.scattered_w,
-                     t.direct_w + t.scattered_w, t.absorbed_w, t.error_w})
+                     t.scattered_front_w, t.scattered_back_w, t.direct_w + t.scattered_w, t.absorbed_w, t.error_w})
       v.push_back(x);
     if (sc.optics.bands[b].name == "par") v.push_back(t.absorbed_w * kMicromolPerJoulePar);
   }

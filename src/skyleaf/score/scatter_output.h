@@ -16,7 +16,8 @@ namespace skyleaf {
 std::string band_column_prefix(const std::string& band);
 
 /// The leaves table's added header cells, each led by a comma: per band B
-/// B_direct_sun_w,B_direct_sky_w,B_direct_ground_w,B_scattered_w,B_incident_w,
+/// B_direct_sun_w,B_direct_sky_w,B_direct_ground_w,B_scattered_w,B_scattered_front_w,
+/// B_scattered_back_w (the scattered light on the leaf's front and back faces),B_incident_w,
 /// B_absorbed_w,B_scattered_error_w, then par_absorbed_umol_s for a band `par`, and
 /// red_far_red when both `red` and `far-red` have wavelength ranges.
 std::string scatter_leaf_header(const ScatterScore& scatter);

@@ -8,12 +8,16 @@
 
 namespace skyleaf {
 
-void check_scatter_settings(const ScatterSettings& s, bool refine, const SkySource& sky, bool ground_sky_light_mode) {
+void check_scatter_knobs(const ScatterSettings& s) {
   if (s.rays_per_face < 1)
     throw InputError("--scatter-rays " + std::to_string(s.rays_per_face) + ": give at least 1 ray per face");
   if (s.max_bounces < 0) throw InputError("--bounces " + std::to_string(s.max_bounces) + ": give 0 or more");
   if (!(s.tolerance > 0.0 && s.tolerance < 1.0))
     throw InputError("--scatter-tol " + std::to_string(s.tolerance) + " is outside (0, 1)");
+}
+
+void check_scatter_settings(const ScatterSettings& s, bool refine, const SkySource& sky, bool ground_sky_light_mode) {
+  check_scatter_knobs(s);
   if (refine)
     throw InputError("--optics does not go with --refine yet: the refined sky traces the receivers only, and the "
                      "scattering needs the direct light of every triangle");

@@ -36,6 +36,9 @@ struct ScatterScore {
   double trace_seconds = 0.0;
 };
 
+/// Throws InputError for knobs out of range (K < 1, N < 0, tolerance not in (0, 1)).
+void check_scatter_knobs(const ScatterSettings& settings);
+
 /// Throws InputError for knobs out of range (K < 1, N < 0, tolerance not in (0, 1)) and
 /// for what the transport cannot do yet with this run: --refine (it refines the
 /// receivers only), a relative sky (no watts to count) and --ground-plane with --ground RULE

@@ -3,6 +3,7 @@
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/version.h"
+#include "skyleaf/scatter/optics_summary.h"
 #include "skyleaf/score/periodic_summary.h"
 #include "skyleaf/score/scene_columns.h"
 
@@ -87,6 +88,7 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
                          : quantity_ == LightQuantity::kPar     ? "par_irradiance_w_m2"
                                                                 : "ppfd_umol_m2_s",
                          u.irradiance, "intercepted flux per one-sided leaf area");
+  if (options.scatter) scatter_ = define_scatter_series(f, time, leaf, leaves.size(), *options.scatter);
   f.end_definitions();
   std::vector<double> tv, tbv, g, n, d;
   for (std::size_t s : steps) {
@@ -145,6 +147,7 @@ void WeatherSeriesWriter::write(const WeatherChunk& c) {
   file_->write_rows(par_sun_, c.first, c.count, fs.data());
   file_->write_rows(par_sky_, c.first, c.count, fk.data());
   file_->write_rows(par_ground_, c.first, c.count, fg.data());
+  if (scatter_) write_scatter_series(*file_, *scatter_, c);
 }
 
 void WeatherSeriesWriter::commit(const WeatherScore& score) {
@@ -172,7 +175,7 @@ std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& w
   os << scene_column_names(score.layout.get()) << "leaf_id,name,triangles,area_m2";
   for (const char* part : {"", "_sun", "_sky", "_ground"}) os << ',' << total_name << part << unit;
   os << (q == LightQuantity::kShortwave ? ",mean_irradiance_w_m2" : q == LightQuantity::kPar ? ",mean_par_irradiance_w_m2" : ",mean_ppfd_umol_m2_s")
-     << '\n';
+     << (score.scatter ? scatter_weather_header(*score.scatter) : "") << '\n';
   const bool sw = q == LightQuantity::kShortwave;
   const double per_j = q == LightQuantity::kPpfd ? kMicromolPerJoulePar : 1.0;
   for (std::size_t l = 0; l < score.leaves.size(); ++l) {
@@ -184,7 +187,10 @@ std::string weather_leaves_csv(const WeatherScore& score, const WeatherSeries& w
     os << scene_leaf_cells(score.layout.get(), leaf.leaf) << score.leaf_ids[l] << ',' << csv_text(leaf.name) << ',' << leaf.triangles << ',' << csv_number(leaf.leaf_area_m2) << ','
        << csv_number(total * 1e-6) << ',' << csv_number(sun * 1e-6) << ',' << csv_number(sky * 1e-6) << ','
        << csv_number(ground * 1e-6) << ','
-       << csv_number(leaf.leaf_area_m2 > 0.0 && seconds > 0.0 ? total / leaf.leaf_area_m2 / seconds : 0.0) << '\n';
+       << csv_number(leaf.leaf_area_m2 > 0.0 && seconds > 0.0 ? total / leaf.leaf_area_m2 / seconds : 0.0);
+    if (score.scatter)
+      os << scatter_weather_cells(*score.scatter, l, score.energy_sun_j[l] + score.energy_sky_j[l] + score.energy_ground_j[l]);
+    os << '\n';
   }
   return os.str();
 }
@@ -260,6 +266,10 @@ std::string weather_summary_json(const WeatherScore& score, const WeatherSeries&
   }
   if (score.periodic_tile)
     j["periodic"] = nlohmann::json(periodic_summary(*score.periodic_tile, score.periodic_segments, score.rays));
+  if (score.scatter) {
+    j["optics"] = optics_summary_json(score.scatter->model.settings.optics, score.scatter->model.resolved);
+    j["scattering"] = scatter_weather_summary(*score.scatter);
+  }
   j["samples"] = o.flux.samples;
   j["rays"] = score.rays;
   j["seconds"] = {{"skies", score.sky_seconds}, {"sky_coefficients", score.coefficient_seconds}, {"suns", score.sun_seconds}};

@@ -11,9 +11,11 @@
 ///   OUT/<stem>.weather.json    inputs, steps by how the sun was placed, the worst step's
 ///                              horizontal error, rays, seconds
 #include "skyleaf/core/netcdf_file.h"
+#include "skyleaf/score/scatter_weather_output.h"
 #include "skyleaf/score/weather_score.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,7 @@ class WeatherSeriesWriter {
   std::vector<double> leaf_area_m2_;
   LightQuantity quantity_;
   int sun_, sky_, ground_, irradiance_, zenith_, azimuth_, state_, par_sun_, par_sky_, par_ground_;
+  std::optional<ScatterSeriesVariables> scatter_;  ///< with --optics
 };
 
 /// OUT/<stem>.weather.csv: (mesh,instance, for a scene) leaf_id,name,triangles,area_m2, the totals over the run in

@@ -45,6 +45,19 @@ void add_chunk_energies(WeatherScore& out, const WeatherChunk& chunk, const std:
   }
 }
 
+void add_chunk_scatter_energies(WeatherScatterRun& run, const WeatherChunk& chunk) {
+  const std::size_t width = run.model.width();
+  SKYLEAF_CHECK(chunk.scatter_w.size() == chunk.count * width && chunk.seconds.size() == chunk.count);
+  for (std::size_t s = 0; s < chunk.count; ++s) {
+    const std::vector<double> step(chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>(s * width),
+                                   chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>((s + 1) * width));
+    for (std::size_t f = 0; f < width; ++f) run.energy_j[f] += step[f] * chunk.seconds[s];
+    for (std::size_t b = 0; b < run.worst_step_balance_error.size(); ++b)
+      run.worst_step_balance_error[b] =
+          std::max(run.worst_step_balance_error[b], weather_scatter_balance_error(run.model, step, b));
+  }
+}
+
 void add_chunk_sensor_energies(WeatherScore& out, const WeatherChunk& chunk) {
   const std::size_t points = out.sensor_energy_j_m2.size();
   SKYLEAF_CHECK(chunk.sensors.size() == chunk.count * points && chunk.seconds.size() == chunk.count);
@@ -126,6 +139,17 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
       unit_ground_w[l] += glm::dot(ground_moments[k], sky_c.at(out.leaves[l].leaf, p + k));
   for (double& g : unit_ground_w) g = std::max(0.0, g);
   out.coefficient_seconds = seconds_since(t0);
+  // The scattering's coefficients (--optics): its own trace of every face, so that the
+  // leaves' direct numbers stay exactly what they are without.
+  if (options.scatter) {
+    std::vector<std::size_t> reported;
+    for (const LeafFlux& l : out.leaves) reported.push_back(l.leaf);
+    out.scatter.emplace();
+    out.scatter->model =
+        weather_scatter_model(plant, reported, directions, p, ground_moments, options.flux, *options.scatter);
+    out.scatter->energy_j.assign(out.scatter->model.width(), 0.0);
+    out.scatter->worst_step_balance_error.assign(out.scatter->model.shares.size(), 0.0);
+  }
   // The sensors against the same directions, traced apart so the leaves' numbers stay.
   t0 = std::chrono::steady_clock::now();
   const std::vector<SensorPoint>& sensor_points = options.sensor_points;
@@ -181,6 +205,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
       traced_suns += new_suns.size();
     }
     out.sun_seconds += seconds_since(t0);
+    if (out.scatter) add_weather_scatter_suns(out.scatter->model, plant, new_suns, options.flux);
     t0 = std::chrono::steady_clock::now();
     const uint64_t segments_at = plant.scene->periodic_segments();
     add_sensor_suns(sensor_c, new_suns, *plant.scene, sensor_offset_m);
@@ -191,8 +216,14 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
         chunk.sensors[s * sensor_points.size() + i] = sensor_step_light(sensor_c, i, out.skies[first + s], sun_of_step[s]);
     });
     out.sensor_seconds += seconds_since(t0);
+    const std::size_t scatter_width = out.scatter ? out.scatter->model.width() : 0;
+    chunk.scatter_w.assign(count * scatter_width, 0.0);
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t s) {
       StepSky& sky = out.skies[first + s];
+      if (out.scatter) {
+        const std::vector<double> v = weather_scatter_step(out.scatter->model, sky, sun_of_step[s]);
+        std::copy(v.begin(), v.end(), chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>(s * scatter_width));
+      }
       for (std::size_t l = 0; l < leaves; ++l) {
         const std::size_t leaf = out.leaves[l].leaf;
         double diffuse = 0.0;
@@ -217,6 +248,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     }
     add_chunk_energies(out, chunk, seconds);
     add_chunk_sensor_energies(out, chunk);
+    if (out.scatter) add_chunk_scatter_energies(*out.scatter, chunk);
     for (std::size_t s = 0; s < count; ++s)
       out.sun_excitance_j_m2 += out.skies[first + s].sun_excitance_w_m2 * seconds[s];
     if (sink) sink(chunk);
@@ -226,6 +258,12 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.sun_cell_radius_deg = clusters.cell_radius_deg();
   out.periodic_segments = plant.scene->periodic_segments() - segments_before - sensor_segments;
   out.sensor_rays = sensor_c.rays;
+  if (out.scatter) {  // the coefficients are of no use once the steps are done
+    WeatherScatterModel& m = out.scatter->model;
+    m.weights = {};
+    m.sky.values = {};
+    m.suns = {};
+  }
   return out;
 }
 

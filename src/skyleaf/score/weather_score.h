@@ -5,6 +5,7 @@
 /// every step as a product of the two, streamed out in chunks of steps so that memory
 /// stays O(leaves × p + (leaves + p) × chunk) however long the run (plus a few numbers
 /// per step for the summary).
+#include "skyleaf/score/scatter_weather.h"
 #include "skyleaf/score/score.h"
 #include "skyleaf/trace/sensor_light.h"
 #include "skyleaf/weather/light_quantity.h"
@@ -32,6 +33,9 @@ struct WeatherScoreOptions {
   /// Virtual sensor points scored along with the leaves (weather_sensors.h), through
   /// the same sky faces, ground and sun clusters; they leave the leaves' numbers alone.
   std::vector<SensorPoint> sensor_points;
+  /// Set (--optics): leaves reflect and transmit; the scattered part of every step comes
+  /// from its own coefficients (scatter_weather.h). The direct columns stay as without.
+  std::optional<ScatterSettings> scatter;
 };
 
 /// Per-leaf flux of a chunk of steps, W: index [s × leaves + l] for step s of the chunk
@@ -44,6 +48,11 @@ struct WeatherChunk {
   /// W m-2 shortwave (empty without sensors).
   std::vector<SensorLight> sensors;
   std::vector<double> seconds;  ///< per step of the chunk: its length
+  /// With --optics, per step of the chunk [s × width + f]: every band's functionals,
+  /// W (WeatherScatterModel::width, ResponseColumns: per leaf scattered and absorbed,
+  /// then the scene's incident, absorbed by other organs and the ground, escaped, in
+  /// flight). Empty without.
+  std::vector<double> scatter_w;
 };
 using WeatherChunkSink = std::function<void(const WeatherChunk&)>;
 
@@ -74,6 +83,8 @@ struct WeatherScore {
   double sun_excitance_j_m2 = 0.0;  ///< Σ E_sun dt over the run: the sun gap fraction's denominator
   uint64_t sensor_rays = 0;         ///< not in `rays`
   double sensor_seconds = 0.0;
+  /// Set with --optics: the bands' responses and the functionals over the run.
+  std::optional<WeatherScatterRun> scatter;
 };
 
 /// Scores `plant` (its scene built) with `receiver` over `steps` of `weather`, handing
@@ -85,6 +96,10 @@ struct WeatherScore {
 WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t>& receiver,
                            const WeatherSeries& weather, const std::vector<std::size_t>& steps,
                            const WeatherScoreOptions& options, const WeatherChunkSink& sink);
+
+/// Adds a chunk's scattering functionals to the run's sums (step order) and its steps'
+/// balance errors to the worst.
+void add_chunk_scatter_energies(WeatherScatterRun& run, const WeatherChunk& chunk);
 
 /// Adds a chunk's sensor irradiances to the run's per-point energies.
 void add_chunk_sensor_energies(WeatherScore& score, const WeatherChunk& chunk);

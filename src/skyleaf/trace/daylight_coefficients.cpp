@@ -12,20 +12,17 @@
 
 namespace skyleaf {
 
-DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<uint8_t>& receiver,
-                                           const std::vector<Vec3>& directions, const VisibilityQuery& visibility,
-                                           const FluxOptions& options) {
-  if (!is_valid_sample_count(options.samples))
-    throw InputError("--samples " + std::to_string(options.samples) + " is not a square number in [1, 1024]");
-  SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
+namespace {
+
+/// Traces every receiver's sample points toward each direction and hands each receiver
+/// side that sees it to `visit(k, receiver_index, back, A · escaped share)`, one task per
+/// direction, receivers in order: a visitor that writes only column k sums the same way
+/// for any thread count. Returns the rays cast.
+template <class Visit>
+uint64_t trace_directions(const Mesh& mesh, const FluxReceivers& r, const std::vector<Vec3>& directions,
+                          const VisibilityQuery& visibility, const FluxOptions& options, const Visit& visit) {
   const int m = options.samples;
-  const FluxReceivers r = gather_flux_receivers(mesh, receiver, m);
   const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m, visibility);
-  DaylightCoefficients c;
-  c.leaves = mesh.leaves.size();
-  c.directions = directions.size();
-  c.front.assign(c.leaves * c.directions, Vec3{0.0});
-  c.back.assign(c.leaves * c.directions, Vec3{0.0});
   std::atomic<uint64_t> rays{0};
   struct Scratch {
     std::vector<Vec3> origins;
@@ -33,7 +30,6 @@ DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<u
     std::vector<uint8_t> back, occluded;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
-  // One task per direction: it alone writes column k, so no two tasks share a sum.
   tbb::parallel_for(std::size_t{0}, directions.size(), [&](std::size_t k) {
     Scratch& s = scratch.local();
     const Vec3 d = directions[k];
@@ -59,16 +55,59 @@ DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<u
       for (int j = 0; j < m; ++j) escaped += !s.occluded[w * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)];
       if (escaped == 0) continue;
       const std::size_t i = s.who[w];
-      const std::size_t leaf = mesh.triangle_leaf[r.triangle[i]];
-      const double weight = r.area_m2[i] * static_cast<double>(escaped) / m;
-      if (s.back[w]) {
-        c.back[leaf * c.directions + k] -= weight * r.normal[i];
-      } else {
-        c.front[leaf * c.directions + k] += weight * r.normal[i];
-      }
+      visit(k, i, s.back[w] != 0, r.area_m2[i] * static_cast<double>(escaped) / m);
     }
   });
-  c.rays = rays;
+  return rays;
+}
+
+void check_samples(const FluxOptions& options) {
+  if (!is_valid_sample_count(options.samples))
+    throw InputError("--samples " + std::to_string(options.samples) + " is not a square number in [1, 1024]");
+}
+
+}  // namespace
+
+DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<uint8_t>& receiver,
+                                           const std::vector<Vec3>& directions, const VisibilityQuery& visibility,
+                                           const FluxOptions& options) {
+  check_samples(options);
+  SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
+  const FluxReceivers r = gather_flux_receivers(mesh, receiver, options.samples);
+  DaylightCoefficients c;
+  c.leaves = mesh.leaves.size();
+  c.directions = directions.size();
+  c.front.assign(c.leaves * c.directions, Vec3{0.0});
+  c.back.assign(c.leaves * c.directions, Vec3{0.0});
+  // One task per direction: it alone writes column k, so no two tasks share a sum.
+  c.rays = trace_directions(mesh, r, directions, visibility, options, [&](std::size_t k, std::size_t i, bool back, double weight) {
+    const std::size_t leaf = mesh.triangle_leaf[r.triangle[i]];
+    if (back) {
+      c.back[leaf * c.directions + k] -= weight * r.normal[i];
+    } else {
+      c.front[leaf * c.directions + k] += weight * r.normal[i];
+    }
+  });
+  return c;
+}
+
+WeightedCoefficients weighted_daylight_coefficients(const Mesh& mesh, const std::vector<double>& node_weights,
+                                                    std::size_t functionals, const std::vector<Vec3>& directions,
+                                                    const VisibilityQuery& visibility, const FluxOptions& options) {
+  check_samples(options);
+  SKYLEAF_CHECK(node_weights.size() == 2 * mesh.triangle_count() * functionals);
+  const FluxReceivers r = gather_flux_receivers(mesh, {}, options.samples);
+  WeightedCoefficients c;
+  c.functionals = functionals;
+  c.directions = directions.size();
+  c.values.assign(c.functionals * c.directions, Vec3{0.0});
+  c.rays = trace_directions(mesh, r, directions, visibility, options, [&](std::size_t k, std::size_t i, bool back, double weight) {
+    const std::size_t node = 2 * static_cast<std::size_t>(r.triangle[i]) + (back ? 1 : 0);
+    const Vec3 n = (back ? -weight : weight) * r.normal[i];
+    const double* w = &node_weights[node * functionals];
+    Vec3* out = &c.values[k * functionals];
+    for (std::size_t f = 0; f < functionals; ++f) out[f] += w[f] * n;
+  });
   return c;
 }
 

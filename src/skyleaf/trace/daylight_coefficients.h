@@ -34,4 +34,23 @@ DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<u
                                            const std::vector<Vec3>& directions, const VisibilityQuery& visibility,
                                            const FluxOptions& options);
 
+/// Coefficients of linear functionals of the per-face direct light (the scattering's
+/// response per unit direct power, scatter/scatter_response.h): for functional f with
+/// weight w_f(2t + s) on face s of triangle t, and direction d_k,
+///   C_fk = Σ_{triangles t} Σ_{sides s facing d_k} A_t V_tk n_s w_f(2t + s),
+/// so a light of moment M along d_k gives the functional M·C_fk, the same per-face
+/// direct light daylight_coefficients sums per leaf (every triangle taking part).
+struct WeightedCoefficients {
+  std::size_t functionals = 0, directions = 0;
+  std::vector<Vec3> values;  ///< directions × functionals, direction-major
+  uint64_t rays = 0;
+  Vec3 at(std::size_t k, std::size_t f) const { return values[k * functionals + f]; }
+};
+
+/// `node_weights` node-major: [(2t + s) × functionals + f]. Deterministic as
+/// daylight_coefficients.
+WeightedCoefficients weighted_daylight_coefficients(const Mesh& mesh, const std::vector<double>& node_weights,
+                                                    std::size_t functionals, const std::vector<Vec3>& directions,
+                                                    const VisibilityQuery& visibility, const FluxOptions& options);
+
 }  // namespace skyleaf

@@ -1,0 +1,167 @@
+// The scattered part of a weather run from its own coefficients (scatter_weather.h),
+// against running the forward transport (score_scatter) on each step's direct light
+// traced by compute_flux; the energy balance per step and over the run.
+#include "skyleaf/core/error.h"
+#include "skyleaf/scatter/optics_file.h"
+#include "skyleaf/score/weather_score.h"
+#include "skyleaf/trace/visibility.h"
+#include "skyleaf/weather/epw_reader.h"
+#include "test_util.h"
+#include "tiny_plant.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace skyleaf;
+
+namespace {
+
+const std::string kChicago = std::string(SKYLEAF_SHARED_DIR) + "/weather/USA_IL_Chicago-OHare.Intl.AP.725300_TMY3.epw";
+
+// Two bands, faces that differ, a reflecting stem-less plant: every leaf reflects and
+// transmits, the other organs (none in the tiny plant) would absorb.
+const char* kOptics = R"({"bands": ["par", "nir"],
+  "surfaces": [{"leaves": ".*", "optics": {
+     "par": {"front": {"reflectance": 0.1, "transmittance": 0.05}, "back": {"reflectance": 0.15, "transmittance": 0.04}},
+     "nir": "typical"}}]})";
+
+struct Case {
+  test::TempDir dir;
+  PreparedPlant plant;
+  WeatherSeries w = read_epw(kChicago);
+  ScatterSettings settings;
+  Case() {
+    plant = load_plant(test::write_tiny_plant(dir), MeshLoadOptions{});
+    build_scene(plant);
+    test::write_file(dir / "optics.json", kOptics);
+    settings.optics = read_optics_file(dir / "optics.json");
+  }
+};
+
+struct WeatherScatterCase {
+  WeatherScore score;
+  std::vector<double> scatter;  // steps × width
+  std::vector<double> direct;   // steps × leaves, shortwave
+};
+
+WeatherScatterCase run(const Case& c, const std::vector<std::size_t>& steps, const WeatherScoreOptions& o) {
+  WeatherScatterCase r;
+  r.score = score_weather(c.plant, {}, c.w, steps, o, [&](const WeatherChunk& chunk) {
+    r.scatter.insert(r.scatter.end(), chunk.scatter_w.begin(), chunk.scatter_w.end());
+    for (std::size_t i = 0; i < chunk.sun_w.size(); ++i) r.direct.push_back(chunk.sun_w[i] + chunk.sky_w[i] + chunk.ground_w[i]);
+  });
+  return r;
+}
+
+WeatherScoreOptions uniform_options(const ScatterSettings& s) {
+  WeatherScoreOptions o;
+  o.sky.model = parse_sky_model("uniform");
+  o.sky.faces = 64;
+  o.chunk_steps = 7;
+  o.sun_merge_deg = 0.0;  // every sun at its own place, as compute_flux traces it
+  o.scatter = s;
+  return o;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::max(1e-12, std::abs(b)); }
+
+}  // namespace
+
+TEST(ScatterWeather, EachStepEqualsTheTransportOfItsOwnDirectLight) {
+  Case c;
+  c.settings.max_bounces = 6;    // the same bounces on both sides: both stop at the limit
+  c.settings.tolerance = 1e-15;
+  const std::vector<std::size_t> steps = weather_window(c.w, parse_utc_time("1979-06-16T10:00Z"), parse_utc_time("1979-06-17T03:00Z"));
+  const WeatherScoreOptions o = uniform_options(c.settings);
+  const WeatherScatterCase r = run(c, steps, o);
+  ASSERT_TRUE(r.score.scatter);
+  const WeatherScatterModel& m = r.score.scatter->model;
+  const std::size_t leaves = r.score.leaves.size(), width = m.width(), cols = m.columns.count();
+  ASSERT_EQ(leaves, 12u);
+  ASSERT_EQ(r.scatter.size(), steps.size() * width);
+  for (int b : m.bounces) EXPECT_EQ(b, 6);
+
+  const SkyBasis basis = sky_basis(o.sky.faces);
+  std::size_t lit = 0;
+  double worst = 0.0, scattered_share = 0.0;
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const StepSky sky = weather_step_sky(c.w, steps[s], basis, o.sky);
+    std::vector<Light> lights = step_lights(sky, basis);
+    if (lights.empty()) continue;
+    for (Light& l : lights)
+      if (l.kind == LightKind::kSky) l.direction = basis.directions[static_cast<std::size_t>(l.id)];
+    const FluxResult f = compute_flux(c.plant.mesh, {}, lights, *c.plant.scene, o.flux);
+    const ScatterScore ref = score_scatter(c.plant.mesh, nullptr, *c.plant.scene, f, nullptr, c.settings);
+    ++lit;
+    for (std::size_t b = 0; b < ref.bands.size(); ++b) {
+      const BandTransport& t = ref.bands[b];
+      EXPECT_EQ(t.bounces.size(), 6u);
+      const double* v = &r.scatter[s * width + b * cols];
+      for (std::size_t i = 0; i < leaves; ++i) {
+        const LeafScatter& leaf = t.leaves[r.score.leaves[i].leaf];
+        const double sc = v[ResponseColumns::leaf_scattered(i)], ab = v[ResponseColumns::leaf_absorbed(i)];
+        EXPECT_NEAR(sc, leaf.scattered_w, 1e-9 * std::max(1e-9, leaf.scattered_w)) << "step " << s << " band " << b << " leaf " << i;
+        EXPECT_NEAR(ab, leaf.absorbed_w, 1e-9 * std::max(1e-9, leaf.absorbed_w)) << "step " << s << " band " << b << " leaf " << i;
+        worst = std::max({worst, rel(sc, leaf.scattered_w), rel(ab, leaf.absorbed_w)});
+        if (b == 0) scattered_share = std::max(scattered_share, leaf.scattered_w / std::max(1e-30, leaf.direct_w + leaf.scattered_w));
+      }
+      const EnergyBalance& e = t.energy;
+      const ResponseColumns& rc = m.columns;
+      EXPECT_NEAR(v[rc.incident()], e.incident_w, 1e-9 * e.incident_w);
+      EXPECT_NEAR(v[rc.absorbed_other()], e.absorbed_other_w, 1e-9 * e.incident_w);
+      EXPECT_NEAR(v[rc.absorbed_ground()], e.absorbed_ground_w, 1e-9 * e.incident_w);
+      EXPECT_NEAR(v[rc.escaped()], e.escaped_sky_w, 1e-9 * e.incident_w);
+      EXPECT_NEAR(v[rc.in_flight()], e.in_flight_w, 1e-9 * e.incident_w);
+      const std::vector<double> step(r.scatter.begin() + static_cast<std::ptrdiff_t>(s * width),
+                                     r.scatter.begin() + static_cast<std::ptrdiff_t>((s + 1) * width));
+      EXPECT_LT(weather_scatter_balance_error(m, step, b), 1e-12);
+    }
+  }
+  std::printf("lit steps %zu, worst relative difference to the per-step transport %.3g, largest PAR scattered share %.3f\n",
+              lit, worst, scattered_share);
+  EXPECT_GT(lit, 10u);
+  EXPECT_GT(scattered_share, 0.02) << "the leaves must light each other for this test to mean anything";
+  // Over the run: the sums of the steps, balanced.
+  for (std::size_t b = 0; b < m.shares.size(); ++b) {
+    EXPECT_LT(weather_scatter_balance_error(m, r.score.scatter->energy_j, b), 1e-12);
+    EXPECT_LT(r.score.scatter->worst_step_balance_error[b], 1e-12);
+  }
+}
+
+TEST(ScatterWeather, ConvergedResponseIsWithinItsToleranceOfManyBounces) {
+  Case c;
+  const std::vector<std::size_t> steps = weather_window(c.w, parse_utc_time("1979-06-16T15:00Z"), parse_utc_time("1979-06-16T19:00Z"));
+  WeatherScoreOptions o = uniform_options(c.settings);
+  const WeatherScatterCase loose = run(c, steps, o);  // the default 1e-3
+  o.scatter->tolerance = 1e-12;
+  const WeatherScatterCase tight = run(c, steps, o);
+  const WeatherScatterModel& m = loose.score.scatter->model;
+  for (std::size_t b = 0; b < m.shares.size(); ++b) {
+    EXPECT_TRUE(m.converged[b]);
+    EXPECT_LT(m.bounces[b], tight.score.scatter->model.bounces[b]);
+  }
+  std::printf("bounces at 1e-3: par %d, nir %d; at 1e-12: %d, %d\n", m.bounces[0], m.bounces[1],
+              tight.score.scatter->model.bounces[0], tight.score.scatter->model.bounces[1]);
+  const std::size_t width = m.width(), cols = m.columns.count();
+  for (std::size_t s = 0; s < steps.size(); ++s)
+    for (std::size_t b = 0; b < m.shares.size(); ++b)
+      for (std::size_t i = 0; i < m.columns.leaves; ++i) {
+        const std::size_t f = s * width + b * cols + ResponseColumns::leaf_scattered(i);
+        // Each bounce past the stop adds at most tol of the leaf's incident light and
+        // they shrink at least as ρ + τ ≤ 0.8: at most 4 tol of its incident in all.
+        const double incident = m.shares[b] * loose.direct[s * m.columns.leaves + i] + tight.scatter[f];
+        EXPECT_LE(loose.scatter[f], tight.scatter[f] * (1.0 + 1e-12));
+        EXPECT_GE(loose.scatter[f], tight.scatter[f] - 4e-3 * incident) << "step " << s << " band " << b << " leaf " << i;
+      }
+}
+
+TEST(ScatterWeather, RefusesBadKnobs) {
+  Case c;
+  const std::vector<std::size_t> steps = weather_window(c.w, parse_utc_time("1979-06-16T15:00Z"), parse_utc_time("1979-06-16T16:00Z"));
+  WeatherScoreOptions o = uniform_options(c.settings);
+  o.scatter->max_bounces = -1;
+  EXPECT_THROW(run(c, steps, o), InputError);
+}
