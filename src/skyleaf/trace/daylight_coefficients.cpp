@@ -7,6 +7,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <string>
 
@@ -15,12 +16,13 @@ namespace skyleaf {
 namespace {
 
 /// Traces every receiver's sample points toward each direction and hands each receiver
-/// side that sees it to `visit(k, receiver_index, back, A · escaped share)`, one task per
-/// direction, receivers in order: a visitor that writes only column k sums the same way
-/// for any thread count. Returns the rays cast.
-template <class Visit>
+/// side that sees it to `visit(k, receiver_index, back, A · escaped share)`, then calls
+/// `done(k)`, one task per direction (all on one thread), receivers in order: a visitor
+/// that writes only column k sums the same way for any thread count. Returns the rays cast.
+template <class Visit, class Done>
 uint64_t trace_directions(const Mesh& mesh, const FluxReceivers& r, const std::vector<Vec3>& directions,
-                          const VisibilityQuery& visibility, const FluxOptions& options, const Visit& visit) {
+                          const VisibilityQuery& visibility, const FluxOptions& options, const Visit& visit,
+                          const Done& done) {
   const int m = options.samples;
   const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m, visibility);
   std::atomic<uint64_t> rays{0};
@@ -57,6 +59,7 @@ uint64_t trace_directions(const Mesh& mesh, const FluxReceivers& r, const std::v
       const std::size_t i = s.who[w];
       visit(k, i, s.back[w] != 0, r.area_m2[i] * static_cast<double>(escaped) / m);
     }
+    done(k);
   });
   return rays;
 }
@@ -87,7 +90,7 @@ DaylightCoefficients daylight_coefficients(const Mesh& mesh, const std::vector<u
     } else {
       c.front[leaf * c.directions + k] += weight * r.normal[i];
     }
-  });
+  }, [](std::size_t) {});
   return c;
 }
 
@@ -101,13 +104,27 @@ WeightedCoefficients weighted_daylight_coefficients(const Mesh& mesh, const std:
   c.functionals = functionals;
   c.directions = directions.size();
   c.values.assign(c.functionals * c.directions, Vec3{0.0});
-  c.rays = trace_directions(mesh, r, directions, visibility, options, [&](std::size_t k, std::size_t i, bool back, double weight) {
+  // Per thread, the direction's sums by component (x of every functional, then y, then
+  // z): contiguous loops the compiler vectorises, copied into column k once it is done.
+  tbb::enumerable_thread_specific<std::vector<double>> sums(3 * functionals, 0.0);
+  const std::size_t F = functionals;
+  const auto visit = [&](std::size_t, std::size_t i, bool back, double weight) {
     const std::size_t node = 2 * static_cast<std::size_t>(r.triangle[i]) + (back ? 1 : 0);
     const Vec3 n = (back ? -weight : weight) * r.normal[i];
-    const double* w = &node_weights[node * functionals];
-    Vec3* out = &c.values[k * functionals];
-    for (std::size_t f = 0; f < functionals; ++f) out[f] += w[f] * n;
-  });
+    const double* w = &node_weights[node * F];
+    double* sx = sums.local().data();
+    double* sy = sx + F;
+    double* sz = sy + F;
+    for (std::size_t f = 0; f < F; ++f) sx[f] += w[f] * n.x;
+    for (std::size_t f = 0; f < F; ++f) sy[f] += w[f] * n.y;
+    for (std::size_t f = 0; f < F; ++f) sz[f] += w[f] * n.z;
+  };
+  const auto done = [&](std::size_t k) {
+    std::vector<double>& s = sums.local();
+    for (std::size_t f = 0; f < F; ++f) c.values[k * F + f] = Vec3{s[f], s[F + f], s[2 * F + f]};
+    std::fill(s.begin(), s.end(), 0.0);
+  };
+  c.rays = trace_directions(mesh, r, directions, visibility, options, visit, done);
   return c;
 }
 
