@@ -195,6 +195,8 @@ TEST(CliScatter, ALeafAboveAReflectingGroundGetsTheGroundsLight) {
   EXPECT_LE(par.at("energy").at("balance_error").get<double>(), 1e-6);
   const double share = par.at("share");
   const double open = j.at("ground_plane").at("mean_irradiance_w_m2").at("open_total");
+  // The summary names the albedo the plane scattered with: the optics file's, per band.
+  EXPECT_EQ(j.at("ground_plane").at("albedo").at("per_band").at("par").get<double>(), 0.3);
   const Table t = read_table(dir / "out/leaf.leaves.csv");
   ASSERT_EQ(t.rows.size(), 1u);
   EXPECT_EQ(t.at(0, "par_direct_ground_w"), 0.0) << "the transport carries the ground, not the direct pass";

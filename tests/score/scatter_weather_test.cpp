@@ -10,8 +10,10 @@
 #include "tiny_plant.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -164,4 +166,22 @@ TEST(ScatterWeather, RefusesBadKnobs) {
   WeatherScoreOptions o = uniform_options(c.settings);
   o.scatter->max_bounces = -1;
   EXPECT_THROW(run(c, steps, o), InputError);
+}
+
+TEST(ScatterWeather, SameBitsForOneAndTwoThreads) {
+  Case c;
+  const std::vector<std::size_t> steps = weather_window(c.w, parse_utc_time("1979-06-16T12:00Z"), parse_utc_time("1979-06-16T20:00Z"));
+  const WeatherScoreOptions o = uniform_options(c.settings);
+  std::vector<double> one, two;
+  {
+    tbb::global_control g(tbb::global_control::max_allowed_parallelism, 1);
+    one = run(c, steps, o).scatter;
+  }
+  {
+    tbb::global_control g(tbb::global_control::max_allowed_parallelism, 2);
+    two = run(c, steps, o).scatter;
+  }
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_FALSE(one.empty());
+  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(double)));
 }

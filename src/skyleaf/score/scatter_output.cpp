@@ -90,6 +90,14 @@ std::vector<std::pair<std::string, std::vector<double>>> scatter_face_properties
   return props;
 }
 
+nlohmann::ordered_json scatter_ground_albedo(const ScatterScore& sc) {
+  nlohmann::ordered_json bands = nlohmann::ordered_json::object();
+  for (std::size_t b = 0; b < sc.resolved.bands.size(); ++b) bands[sc.resolved.bands[b].band] = sc.resolved.bands[b].ground_albedo;
+  return {{"per_band", bands},
+          {"source", "the optics file (--optics), per band: the plane takes part in the scattering with these; the "
+                     "sky's albedo is not used"}};
+}
+
 nlohmann::ordered_json scattering_summary(const ScatterScore& sc, const ScatterSettings& settings,
                                           std::size_t instanced_copies) {
   using json = nlohmann::ordered_json;

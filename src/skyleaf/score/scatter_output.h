@@ -36,6 +36,10 @@ std::string scatter_leaf_cells(const ScatterScore& scatter, const LeafFlux& leaf
 std::vector<std::pair<std::string, std::vector<double>>> scatter_face_properties(const ScatterScore& scatter,
                                                                               const std::vector<uint8_t>& receiver);
 
+/// The ground plane's albedo when the plane takes part in the transport: per band, the
+/// optics file's (the sky's broadband albedo is then not what the plane reflects).
+nlohmann::ordered_json scatter_ground_albedo(const ScatterScore& scatter);
+
 /// The "scattering" block of the summary (the "optics" block is optics_summary_json).
 nlohmann::ordered_json scattering_summary(const ScatterScore& scatter, const ScatterSettings& settings,
                                           std::size_t instanced_copies);

@@ -204,6 +204,7 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
     if (!s.sensors->fisheyes.empty()) j["sensors"]["fisheye"] = fisheye_summary(s.sensors->fisheyes, stem);
   }
   if (s.ground) j["ground_plane"] = ground_plane_json(*s.ground, sky);
+  if (s.ground && s.scatter && s.scatter->ground_grid) j["ground_plane"]["albedo"] = scatter_ground_albedo(*s.scatter);
   if (s.scatter && options.scatter) {
     j["optics"] = json::parse(optics_summary_json(s.scatter->optics, s.scatter->resolved).dump());
     j["scattering"] = scattering_summary(*s.scatter, *options.scatter, s.instanced_copies);
