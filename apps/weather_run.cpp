@@ -36,6 +36,7 @@ void run_weather_score(const WeatherInputs& inputs, const WeatherFlags& wf, cons
                        std::ostream& out) {
   ScoreOptions score_options = resolve_score_flags(scoring);
   score_options.instances = inputs.instances;
+  score_options.scatter = inputs.scatter;  // a scene's copies are written out to scatter (load_scene_plant)
   const std::vector<std::string> plants = inputs.scene.empty() ? inputs.plants : std::vector<std::string>{inputs.scene};
   WeatherRequest request = resolve_weather_flags(wf, sky, score_options, app);
   request.options.scatter = inputs.scatter;

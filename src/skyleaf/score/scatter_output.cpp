@@ -142,8 +142,9 @@ nlohmann::ordered_json scattering_summary(const ScatterScore& sc, const ScatterS
                                       "down that meets nothing is absorbed by a black ground (ground_unmodelled_w); "
                                       "the optics file's ground albedo is not used"},
           {"instanced_copies", instanced_copies},
-          {"instanced_copies_rule", "instanced copies absorb what reaches them and send nothing back "
-                                    "(absorbed_other_w); write them out to let them scatter"},
+          {"instanced_copies_rule", "with --optics a scene's copies are all written out (instanced_copies 0): "
+                                    "each reflects and transmits with its own optics; its triangles are not "
+                                    "reported unless they receive, and what they absorb is absorbed_other"},
           {"absorbed_leaves_rule", "absorbed_leaves_w: every leaf the mesh marks receiving, reported or not "
                                    "(--receivers narrows the table only); absorbed_other_w: the other triangles "
                                    "and instanced copies"},

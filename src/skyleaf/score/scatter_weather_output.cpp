@@ -126,8 +126,9 @@ nlohmann::json scatter_weather_summary(const WeatherScatterRun& run) {
                      "and light scattered down that meets nothing is absorbed by a black ground (absorbed_ground); "
                      "the optics file's ground albedo is not used"},
           {"instanced_copies", m.instanced_copies},
-          {"instanced_copies_rule", "instanced copies absorb what reaches them and send nothing back "
-                                    "(absorbed_other); write them out to let them scatter"},
+          {"instanced_copies_rule", "with --optics a scene's copies are all written out (instanced_copies 0): "
+                                    "each reflects and transmits with its own optics; its triangles are not "
+                                    "reported unless they receive, and what they absorb is absorbed_other"},
           {"bands_of_the_light", "each band's direct light is its share of the step's shortwave sun, sky and ground "
                                  "(the optics file's share, not the per-step PAR split of --quantity par)"},
           {"bands", bands}};

@@ -13,7 +13,10 @@ PreparedPlant load_scene_plant(const std::string& scene_path, const ScoreOptions
   const auto t0 = std::chrono::steady_clock::now();
   SceneBuildOptions build;
   build.instances = options.instances;
-  build.flatten_all = options.periodic.has_value();
+  // --optics writes every copy out too: an instanced copy cannot reflect or transmit
+  // (the transport's nodes are the mesh's faces), a written-out one takes part with its
+  // own optics (docs/scattering.md, "Instances and periodic tiles").
+  build.flatten_all = options.periodic.has_value() || options.scatter.has_value();
   if (!options.receivers.empty()) {
     // A receiver mesh none of whose leaves --receivers selects only shades: instanced.
     build.mesh_receives = [re = receivers_regex(options.receivers)](const Mesh& m) {
