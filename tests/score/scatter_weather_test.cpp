@@ -185,3 +185,35 @@ TEST(ScatterWeather, SameBitsForOneAndTwoThreads) {
   ASSERT_FALSE(one.empty());
   EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(double)));
 }
+
+TEST(ScatterWeather, APeriodicFieldLosesNothingSidewaysAndKeepsItsDirectNumbers) {
+  // The tiny plant as the 0.5 m tile of a field: the scattering's rays and coefficients
+  // walk the field too; the direct numbers and the leaves' segments are those without.
+  Case c;
+  PreparedPlant tile = load_plant(test::write_tiny_plant(c.dir), MeshLoadOptions{});
+  build_scene(tile, PeriodicOptions{PlotSize{0.5, 0.5}});
+  const std::vector<std::size_t> steps = weather_window(c.w, parse_utc_time("1979-06-16T12:00Z"), parse_utc_time("1979-06-16T20:00Z"));
+  WeatherScoreOptions o = uniform_options(c.settings);
+  std::vector<double> direct_with, direct_without, scatter;
+  const auto collect = [](std::vector<double>& d, std::vector<double>* sc) {
+    return [&d, sc](const WeatherChunk& chunk) {
+      for (const std::vector<double>* v : {&chunk.sun_w, &chunk.sky_w, &chunk.ground_w}) d.insert(d.end(), v->begin(), v->end());
+      if (sc) sc->insert(sc->end(), chunk.scatter_w.begin(), chunk.scatter_w.end());
+    };
+  };
+  const WeatherScore with = score_weather(tile, {}, c.w, steps, o, collect(direct_with, &scatter));
+  o.scatter.reset();
+  const WeatherScore without = score_weather(tile, {}, c.w, steps, o, collect(direct_without, nullptr));
+  EXPECT_EQ(direct_with, direct_without);
+  EXPECT_EQ(with.periodic_segments, without.periodic_segments);
+  EXPECT_EQ(with.rays, without.rays);
+  const WeatherScatterModel& m = with.scatter->model;
+  for (std::size_t b = 0; b < m.shares.size(); ++b) {
+    EXPECT_LT(weather_scatter_balance_error(m, with.scatter->energy_j, b), 1e-12);
+    const double* e = &with.scatter->energy_j[b * m.columns.count()];
+    EXPECT_GT(e[m.columns.incident()], 0.0);
+    // A field covering its ground: what leaves the canopy sideways comes back in the next
+    // tile, so nothing "other" absorbs it.
+    EXPECT_EQ(e[m.columns.absorbed_other()], 0.0);
+  }
+}

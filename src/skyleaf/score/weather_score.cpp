@@ -141,6 +141,9 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.coefficient_seconds = seconds_since(t0);
   // The scattering's coefficients (--optics): its own trace of every face, so that the
   // leaves' direct numbers stay exactly what they are without.
+  // The scattering's traces walk a periodic tile too: kept out of the leaves' segments
+  // (the summary's per ray), as the sensors' are.
+  uint64_t scatter_segments = plant.scene->periodic_segments();
   if (options.scatter) {
     std::vector<std::size_t> reported;
     for (const LeafFlux& l : out.leaves) reported.push_back(l.leaf);
@@ -150,6 +153,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     out.scatter->energy_j.assign(out.scatter->model.width(), 0.0);
     out.scatter->worst_step_balance_error.assign(out.scatter->model.shares.size(), 0.0);
   }
+  scatter_segments = plant.scene->periodic_segments() - scatter_segments;
   // The sensors against the same directions, traced apart so the leaves' numbers stay.
   t0 = std::chrono::steady_clock::now();
   const std::vector<SensorPoint>& sensor_points = options.sensor_points;
@@ -205,7 +209,11 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
       traced_suns += new_suns.size();
     }
     out.sun_seconds += seconds_since(t0);
-    if (out.scatter) add_weather_scatter_suns(out.scatter->model, plant, new_suns, options.flux);
+    if (out.scatter) {
+      const uint64_t at = plant.scene->periodic_segments();
+      add_weather_scatter_suns(out.scatter->model, plant, new_suns, options.flux);
+      scatter_segments += plant.scene->periodic_segments() - at;
+    }
     t0 = std::chrono::steady_clock::now();
     const uint64_t segments_at = plant.scene->periodic_segments();
     add_sensor_suns(sensor_c, new_suns, *plant.scene, sensor_offset_m);
@@ -256,7 +264,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
   out.sun_directions = clusters.size();
   out.sun_grid_faces = clusters.grid_faces();
   out.sun_cell_radius_deg = clusters.cell_radius_deg();
-  out.periodic_segments = plant.scene->periodic_segments() - segments_before - sensor_segments;
+  out.periodic_segments = plant.scene->periodic_segments() - segments_before - sensor_segments - scatter_segments;
   out.sensor_rays = sensor_c.rays;
   if (out.scatter) {  // the coefficients are of no use once the steps are done
     WeatherScatterModel& m = out.scatter->model;
