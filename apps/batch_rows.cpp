@@ -1,6 +1,7 @@
 #include "batch_rows.h"
 
 #include "picture_flag.h"
+#include "scatter_flags.h"
 #include "score_flags.h"
 #include "sky_options.h"
 #include "weather_run.h"
@@ -20,6 +21,7 @@ struct RowFlags {
   SkyFlags sky;
   ScoreFlags scoring;
   WeatherFlags weather;
+  ScatterFlags scatter;
   bool render = false;
   std::string view = "az=135,el=30";
   std::string format;
@@ -34,6 +36,7 @@ void add_row_flags(CLI::App& app, RowFlags& f) {
   add_score_flags(app, f.scoring);
   add_periodic_flags(app, f.scoring);
   add_weather_flags(app, f.weather);
+  add_scatter_flags(app, f.scatter);
   // A row's picture has one place, OUT/rows/<id>/<stem>.<format>: `render` is yes or no.
   app.add_flag("--render", f.render, "also write the false-colour picture");
   app.add_option("--view", f.view, "az=DEG,el=DEG, or top, north, south, east, west");
@@ -41,14 +44,6 @@ void add_row_flags(CLI::App& app, RowFlags& f) {
 }
 
 }  // namespace
-
-void refuse_scatter_columns(const JobsFile& jobs) {
-  for (const auto& c : jobs.columns)
-    for (const char* name : {"optics", "bounces", "scatter-tol", "scatter-rays"})
-      if (c.text == name)
-        throw InputError(jobs.path + ": column '" + c.text + "': batch rows do not scatter yet; score the plant with "
-                         "'skyleaf score PLANT --optics FILE'");
-}
 
 std::vector<std::string> batch_columns() {
   CLI::App app;
@@ -78,7 +73,7 @@ BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
     const std::string& cell = r.cells[c].text;
     if (name == "plant" || name == "id" || name == "part-of" || cell.empty()) continue;
     // "--name=value" keeps a negative number a value, and lets a flag say true/false.
-    const bool path = name == "sky" || name == "weather";
+    const bool path = name == "sky" || name == "weather" || name == "optics";
     args.push_back("--" + name + "=" + (path ? jobs.resolve_path(cell) : cell));
   }
   try {
@@ -89,7 +84,15 @@ BatchRow resolve_batch_row(const JobsFile& jobs, const JobsRow& r) {
     app.parse(args);
     row.options = resolve_score_flags(f.scoring);
     row.part_of = jobs.cell(r, "part-of");
-    if (!f.weather.file.empty()) row.weather = resolve_weather_flags(f.weather, f.sky, row.options, app);
+    row.options.scatter = resolve_scatter_flags(f.scatter, app);
+    if (row.options.scatter) check_scatter_knobs(*row.options.scatter);
+    if (row.options.scatter && !row.part_of.empty())
+      throw InputError("optics: a weather run cut into parts (part-of) does not merge its scattering yet; score the "
+                       "run in one row");
+    if (!f.weather.file.empty()) {
+      row.weather = resolve_weather_flags(f.weather, f.sky, row.options, app);
+      row.weather->options.scatter = row.options.scatter;
+    }
     else refuse_weather_only_flags(app);
     if (!row.weather) row.sky = sky_request_from_flags(f.sky_dir, f.sky, app);
     const PlantView view = parse_plant_view(f.view);  // checked with or without a picture, as in score

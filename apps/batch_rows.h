@@ -11,11 +11,6 @@
 
 namespace skyleaf::cli {
 
-/// Throws InputError for a column of the scattering flags (optics, bounces, scatter-tol,
-/// scatter-rays): batch rows do not scatter yet, and the generic "unknown column" would
-/// wrongly say `skyleaf score` has no such flag.
-void refuse_scatter_columns(const JobsFile& jobs);
-
 /// The columns a jobs file may have besides `plant` and `id`: `sky`, the long flags of
 /// score's sky, scoring and mesh options without the dashes, `render` (true/false: the
 /// picture OUT/rows/<id>/<stem>.png), `view` and `format` (png, svg or pdf).

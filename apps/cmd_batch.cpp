@@ -58,7 +58,6 @@ class BatchProgressLine {
 void run_batch_command(const BatchArgs& a, std::ostream& err) {
   const Shard shard = parse_shard(a.shard);
   const JobsFile jobs = read_jobs_file(a.jobs);
-  refuse_scatter_columns(jobs);
   require_known_columns(jobs, batch_columns());
   const std::map<std::string, std::size_t> parts = part_groups(jobs);  // over the whole file, in every shard
   std::vector<BatchRow> rows;

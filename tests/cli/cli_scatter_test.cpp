@@ -235,14 +235,41 @@ TEST(CliScatter, BadCombinationsExitTwoWithAClearMessage) {
   }
 }
 
-TEST(CliScatter, BatchRowsWithOpticsAreRefused) {
+TEST(CliScatter, BatchRowsScatterAsScoreDoes) {
+  // A row with optics writes the same leaves table as `skyleaf score` with the same
+  // flags; the batch's leaves.csv keeps the columns every row has; a weather row with
+  // optics runs too; a weather run in parts with optics is refused (its parts do not
+  // merge their scattering yet).
   test::TempDir dir;
   const std::string optics = dir / "optics.csv";
   test::write_file(optics, kOptics);
-  test::write_file(dir / "jobs.csv", "id,plant,lights,optics\na," + kMaize + ",16," + optics + "\n");
+  const std::string weather = std::string(SKYLEAF_SHARED_DIR) + "/weather/USA_IL_Chicago-OHare.Intl.AP.725300_TMY3.epw";
+  test::write_file(dir / "jobs.csv",
+                   "id,plant,lights,sun-zenith,sun-azimuth,optics,scatter-rays,weather,from,to\n"
+                   "a," + kMaize + ",16,30,150,optics.csv,32,,,\n"
+                   "b," + kMaize + ",16,30,150,,,,,\n"
+                   "w," + kMaize + ",16,,,optics.csv,16," + weather + ",1979-06-16T15:00Z,1979-06-16T18:00Z\n");
   const test::CliResult r = test::run_cli({"batch", dir / "jobs.csv", "-o", dir / "out", "-q"});
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("column 'optics': batch rows do not scatter yet"), std::string::npos) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
+  const test::CliResult one = test::run_cli(score(kMaize, dir / "one", {"--optics", optics, "--scatter-rays", "32"}));
+  ASSERT_EQ(one.code, 0) << one.err;
+  const Table row = read_table(dir / "out/rows/a/maize.leaves.csv"), alone = read_table(dir / "one/maize.leaves.csv");
+  ASSERT_EQ(row.rows.size(), alone.rows.size());
+  EXPECT_EQ(row.column, alone.column);
+  for (std::size_t i = 0; i < row.rows.size(); ++i) EXPECT_EQ(row.rows[i], alone.rows[i]) << "leaf " << i;
+  const Table merged = read_table(dir / "out/leaves.csv");
+  EXPECT_EQ(merged.rows.size(), 2 * alone.rows.size());
+  EXPECT_EQ(merged.column.count("par_scattered_w"), 0u);
+  for (std::size_t i = 0; i < alone.rows.size(); ++i) EXPECT_EQ(merged.at(i, "flux_w"), alone.at(i, "flux_w"));
+  const nlohmann::json w = summary(dir / "out/rows/w/maize.weather.json");
+  EXPECT_LT(w.at("scattering").at("bands").at("par").at("energy").at("balance_error").get<double>(), 1e-9);
+
+  test::write_file(dir / "parts.csv", "id,plant,optics,weather,from,to,part-of\n"
+                   "p1," + kMaize + ",optics.csv," + weather + ",1979-06-16T15:00Z,1979-06-16T16:00Z,run\n");
+  const test::CliResult parts = test::run_cli({"batch", dir / "parts.csv", "-o", dir / "parts", "-q"});
+  EXPECT_NE(parts.code, 0);
+  EXPECT_NE((parts.err + test::read_file(dir / "parts/failures.csv")).find("does not merge its scattering yet"), std::string::npos)
+      << parts.err;
 }
 
 }  // namespace

@@ -95,6 +95,7 @@ RowSources row_sources(const BatchRow& row, DigestCache& digests) {
     if (!fs::is_regular_file(w)) throw InputError("weather file '" + w + "' does not exist");
     s.inputs.push_back({"weather", w, digests(w)});
   }
+  if (row.options.scatter) s.inputs.push_back({"optics", row.options.scatter->optics.path, digests(row.options.scatter->optics.path)});
   s.parameters_json = row_parameters_json(row);
   return s;
 }
@@ -381,6 +382,11 @@ std::string row_parameters_json(const BatchRow& row) {
                   {"north_deg", o.load.north_deg}};
   // Every option that changes the numbers, so that a changed one redoes the row.
   if (o.periodic) j["scoring"]["periodic"] = periodic_json(o.periodic);
+  if (o.scatter)  // the optics file itself is an input (row_sources): its bytes redo the row
+    j["scoring"]["scatter"] = {{"optics", o.scatter->optics.path},
+                               {"rays_per_face", o.scatter->rays_per_face},
+                               {"max_bounces", o.scatter->max_bounces},
+                               {"tolerance", o.scatter->tolerance}};
   if (o.refine)
     j["scoring"]["refine"] = {{"tolerance", o.refine->tolerance},
                               {"top_faces", o.refine->top_faces},

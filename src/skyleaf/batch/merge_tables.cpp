@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -155,6 +156,20 @@ json merge_weather_runs(const std::map<std::size_t, OutputRow>& rows, const std:
 
 std::string batch_leaves_header() { return std::string("row,row_id,") + kLeafColumns + ",energy_j\n"; }
 
+namespace {
+
+/// The first `cells` cells of a CSV line (a quoted cell may hold commas).
+std::string first_cells(const std::string& line, std::size_t cells) {
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '"') quoted = !quoted;
+    if (line[i] == ',' && !quoted && --cells == 0) return line.substr(0, i);
+  }
+  return line;
+}
+
+}  // namespace
+
 std::string batch_leaves_lines(std::size_t row, const std::string& id, const std::string& path) {
   // Lines, not CSV records: skyleaf writes leaf names on one line (score_output.h), and
   // copying the bytes keeps every cell exactly as the row's own table has it.
@@ -163,11 +178,18 @@ std::string batch_leaves_lines(std::size_t row, const std::string& id, const std
     if (l[0] != '#') lines.push_back(std::move(l));
   const std::string base = kLeafColumns;
   if (lines.empty()) throw InputError(path + ": no leaves table header");
-  const bool energy = lines[0] == base + ",energy_j";
-  if (!energy && lines[0] != base) throw InputError(path + ": not a leaves table header: " + lines[0]);
+  // A row with --optics adds its bands' columns after these (scatter_output.h): the
+  // batch table keeps the columns every row has, the row's own table the rest.
+  const std::string header = lines[0];
+  const auto starts = [&](const std::string& p) { return header.compare(0, p.size(), p) == 0; };
+  const bool energy = header == base + ",energy_j" || starts(base + ",energy_j,");
+  const bool scatter = starts(base + (energy ? ",energy_j," : ",")) && header.find("_direct_sun_w") != std::string::npos;
+  if (!energy && header != base && !scatter) throw InputError(path + ": not a leaves table header: " + lines[0]);
+  const std::size_t cells = static_cast<std::size_t>(std::count(base.begin(), base.end(), ',')) + 1 + (energy ? 1 : 0);
   const std::string prefix = std::to_string(row) + "," + csv_text(id) + ",";
   std::string out;
-  for (std::size_t i = 1; i < lines.size(); ++i) out += prefix + lines[i] + (energy ? "\n" : ",\n");
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    out += prefix + (scatter ? first_cells(lines[i], cells) : lines[i]) + (energy ? "\n" : ",\n");
   return out;
 }
 
