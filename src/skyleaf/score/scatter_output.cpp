@@ -32,8 +32,8 @@ std::vector<std::string> scatter_leaf_columns(const ScatterScore& sc) {
   std::vector<std::string> names;
   for (const OpticsBand& b : sc.optics.bands) {
     const std::string p = band_column_prefix(b.name);
-    for (const char* c : {"_direct_sun_w", "_direct_sky_w", "_direct_ground_w", "_scattered_w", "_incident_w",
-                          "_absorbed_w", "_scattered_error_w"})
+    for (const char* c : {"_direct_sun_w", "_direct_sky_w", "_direct_ground_w", "_scattered_w", "_scattered_front_w",
+                          "_scattered_back_w", "_incident_w", "_absorbed_w", "_scattered_error_w"})
       names.push_back(p + c);
     if (b.name == "par") names.push_back("par_absorbed_umol_s");
   }
@@ -47,7 +47,7 @@ std::vector<double> scatter_leaf_values(const ScatterScore& sc, const LeafFlux& 
     const LeafScatter& t = sc.bands[b].leaves[l.leaf];
     const double share = sc.shares[b];
     for (double x : {share * l.flux_sun_w, share * l.flux_sky_w, share * l.flux_ground_w, t.scattered_w,
-                     t.direct_w + t.scattered_w, t.absorbed_w, t.error_w})
+                     t.scattered_front_w, t.scattered_back_w, t.direct_w + t.scattered_w, t.absorbed_w, t.error_w})
       v.push_back(x);
     if (sc.optics.bands[b].name == "par") v.push_back(t.absorbed_w * kMicromolPerJoulePar);
   }
@@ -88,6 +88,14 @@ std::vector<std::pair<std::string, std::vector<double>>> scatter_face_properties
     props.push_back({band_column_prefix(band.band) + "_absorbed_w", std::move(absorbed)});
   }
   return props;
+}
+
+nlohmann::ordered_json scatter_ground_albedo(const ScatterScore& sc) {
+  nlohmann::ordered_json bands = nlohmann::ordered_json::object();
+  for (std::size_t b = 0; b < sc.resolved.bands.size(); ++b) bands[sc.resolved.bands[b].band] = sc.resolved.bands[b].ground_albedo;
+  return {{"per_band", bands},
+          {"source", "the optics file (--optics), per band: the plane takes part in the scattering with these; the "
+                     "sky's albedo is not used"}};
 }
 
 nlohmann::ordered_json scattering_summary(const ScatterScore& sc, const ScatterSettings& settings,
@@ -134,8 +142,9 @@ nlohmann::ordered_json scattering_summary(const ScatterScore& sc, const ScatterS
                                       "down that meets nothing is absorbed by a black ground (ground_unmodelled_w); "
                                       "the optics file's ground albedo is not used"},
           {"instanced_copies", instanced_copies},
-          {"instanced_copies_rule", "instanced copies absorb what reaches them and send nothing back "
-                                    "(absorbed_other_w); write them out to let them scatter"},
+          {"instanced_copies_rule", "with --optics a scene's copies are all written out (instanced_copies 0): "
+                                    "each reflects and transmits with its own optics; its triangles are not "
+                                    "reported unless they receive, and what they absorb is absorbed_other"},
           {"absorbed_leaves_rule", "absorbed_leaves_w: every leaf the mesh marks receiving, reported or not "
                                    "(--receivers narrows the table only); absorbed_other_w: the other triangles "
                                    "and instanced copies"},
