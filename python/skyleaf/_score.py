@@ -42,7 +42,7 @@ class Result:
             ``closed_shell`` and, over a time span, ``energy_j``. With ``optics``, also
             leaves.csv's per-band columns: for each band B of the optics file (``-`` as
             ``_``) ``B_direct_sun_w``, ``B_direct_sky_w``, ``B_direct_ground_w``,
-            ``B_scattered_w``, ``B_incident_w``, ``B_absorbed_w``,
+            ``B_scattered_w``, ``B_scattered_front_w``, ``B_scattered_back_w``, ``B_incident_w``, ``B_absorbed_w``,
             ``B_scattered_error_w``, then ``par_absorbed_umol_s`` for a band ``par`` and
             ``red_far_red`` when both ``red`` and ``far-red`` have wavelength ranges: the
             photon ratio as a float, or None where no far-red reaches the leaf (the
