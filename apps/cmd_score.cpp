@@ -16,6 +16,7 @@
 #include <skyleaf/score/score_output.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -83,6 +84,10 @@ class ToleranceSkies {
   DiscretizationChoice choose(const Mesh& mesh, const std::vector<uint8_t>& receiver) const {
     SkyShare share = share_;
     share.triangles_per_leaf = triangles_per_leaf(mesh, receiver);
+    if (args_.scoring.penumbra) {  // adaptive penumbrae with a per-leaf budget may be chosen
+      share.leaf_triangles = leaf_triangle_counts(mesh, receiver);
+      share.penumbra_cap = *args_.scoring.penumbra;
+    }
     return choose_discretization(fitted_error_model(), share, *args_.tolerance_pct / 100.0);
   }
   const SkySource& sky(const DiscretizationChoice& c) {
@@ -114,12 +119,22 @@ void check_fisheye_flags(const ScoreArgs& a, const CLI::App& app, ScoreOptions& 
   options.sensors->fisheye = request;
 }
 
+std::string penumbra_words(const DiscretizationChoice& c) {
+  if (c.penumbra_max == 0) return "";
+  const std::string head = "; --penumbra " + std::to_string(c.penumbra_max);
+  if (!(c.centroid_from_triangles < 1e15)) return head + " on every leaf";
+  return head + " on leaves under " + std::to_string(static_cast<long long>(std::ceil(c.centroid_from_triangles))) +
+         " triangles, centroids on the others";
+}
+
 void print_choice(std::ostream& out, const std::string& plant, const DiscretizationChoice& c) {
   out << "skyleaf score: " << plant << ": --tolerance " << 100.0 * c.tolerance
       << " % (p95 per leaf, discretization only): p = " << c.lights << ", m = " << c.samples;
   if (c.steps > 0) out << ", n = " << c.steps;
   out << " (" << c.share.triangles_per_leaf << " triangles per leaf); estimated median " << 100.0 * c.estimate.median
-      << " %, p95 " << 100.0 * c.estimate.p95 << " %" << (c.met ? "" : " (the finest choice: the tolerance is not met)")
+      << " %, p95 " << 100.0 * c.estimate.p95 << " %"
+      << penumbra_words(c)
+      << (c.met ? "" : " (the finest choice: the tolerance is not met)")
       << "\n";
 }
 
@@ -178,6 +193,11 @@ void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::
       const std::vector<uint8_t> receiver = plant_receivers(prepared, options);
       const DiscretizationChoice c = tolerance_skies->choose(prepared.mesh, receiver);
       plant_options.flux.samples = c.samples;
+      plant_options.flux.penumbra_max = c.penumbra_max;
+      if (c.penumbra_max > 0) {
+        plant_options.flux.penumbra_centroid = penumbra_centroid_triangles(prepared.mesh, receiver, c);
+        plant_options.flux.sky_thinning_log4 = sky_thinning_triangles(prepared.mesh, receiver, c);
+      }
       plant_options.choice = c;
       if (!a.quiet) print_choice(out, plant, c);
       sky = &tolerance_skies->sky(c);

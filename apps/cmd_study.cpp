@@ -22,6 +22,7 @@ struct StudyArgs {
   TradeoffOptions study;
   std::string label;
   double reference_se_pct = 0.05;
+  std::vector<double> tolerances_pct;
   std::string output = "skyleaf-study";
   std::string format;
   bool quiet = false;
@@ -32,6 +33,9 @@ void run_study(StudyArgs a, std::ostream& out, std::ostream& err) {
   resolve_sky_flags(a.sky, a.study.conditions, a.study.discretize);
   a.study.sky_label = a.label.empty() ? a.sky.model : a.label;
   a.study.reference.target_relative_se = a.reference_se_pct / 100.0;
+  if (a.scoring.penumbra)
+    throw InputError("skyleaf study takes --grid-penumbra M,… (points of their own), not --penumbra");
+  for (double t : a.tolerances_pct) a.study.tolerances.push_back(t / 100.0);
   validate(a.study);
   const ScoreOptions score = resolve_score_flags(a.scoring);
   require_plant_files({a.plant});
@@ -83,6 +87,16 @@ void add_study_command(CLI::App& app, Command& command) {
                   "per-leaf relative standard error the reference must reach, percent (default 0.05)")
       ->group(grid);
   sub->add_option("--reference-steps", o.reference_steps, "sun-path instants of the reference (default 3000)")
+      ->group(grid);
+  sub->add_option("--grid-penumbra", o.penumbra, "M of adaptive penumbra points at each p of the grid (default none)")
+      ->delimiter(',')
+      ->group(grid);
+  sub->add_option("--tolerances", args->tolerances_pct,
+                  "score the choices of `score --tolerance PCT` (fixed m, and with --penumbra) as points, e.g. 1")
+      ->delimiter(',')
+      ->group(grid);
+  sub->add_option("--tolerance-penumbra", o.tolerance_penumbra,
+                  "the --penumbra MAX of the --tolerances points (default 256; 0: today's choice only)")
       ->group(grid);
   sub->add_option("--label", args->label, "the sky's name in the outputs (default: the model)")->group(grid);
   sub->add_option("-o,--output", args->output, "output directory (default skyleaf-study)");

@@ -9,6 +9,10 @@ namespace skyleaf::cli {
 void add_score_flags(CLI::App& app, ScoreFlags& f) {
   const std::string scoring = "Scoring";
   app.add_option("--samples,-m", f.samples, "sample points per triangle: 1 (centroid), 4, 9, 16, …")->group(scoring);
+  app.add_option("--penumbra", f.penumbra,
+                 "adaptive penumbra sampling: 4 points per triangle and light, MAX (a square, e.g. 16) where they "
+                 "disagree (docs/penumbra.md)")
+      ->group(scoring);
   app.add_option("--sides", f.sides, "two (default: both faces receive, reported apart) or front")->group(scoring);
   app.add_option("--receivers", f.receivers, "regular expression a leaf's whole name must match to receive (default all)")
       ->group(scoring);

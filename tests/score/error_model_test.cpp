@@ -160,3 +160,66 @@ TEST(CliScoreTolerance, PicksReportsAndRefusesConflicts) {
 
 }  // namespace
 }  // namespace skyleaf
+
+namespace skyleaf {
+namespace {
+
+SkyShare with_leaves(SkyShare s, std::vector<double> leaves) {
+  double all = 0.0;
+  for (double t : leaves) all += t;
+  s.triangles_per_leaf = all / static_cast<double>(leaves.size());
+  s.leaf_triangles = std::move(leaves);
+  return s;
+}
+
+TEST(PenumbraBudget, CoarseLeavesSampleAdaptivelyFineLeavesTraceCentroids) {
+  const ErrorModel& m = fitted_error_model();
+  DiscretizationChoice c;
+  ASSERT_TRUE(choose_penumbra(m, {20.0, 20.0, 5000.0}, 0.005, 1.0, c));
+  // g·(T/100)^−γ ≤ 0.005 from T = 100·(g/0.005)^(1/γ).
+  EXPECT_NEAR(c.centroid_from_triangles, 100.0 * std::pow(m.samples_p95.amplitude / 0.005, 1.0 / m.samples_p95.exponent),
+              1e-9);
+  EXPECT_LT(c.centroid_from_triangles, 5000.0);
+  EXPECT_GT(c.centroid_from_triangles, 20.0);
+  EXPECT_GE(c.penumbra_max, 16);
+  EXPECT_LE(c.estimate.p95, 0.005 + 1e-12);
+  // A tighter budget needs a larger M; none is enough for a budget of zero.
+  DiscretizationChoice tight;
+  ASSERT_TRUE(choose_penumbra(m, {20.0}, 0.002, 1.0, tight));
+  EXPECT_GT(tight.penumbra_max, c.penumbra_max);
+  DiscretizationChoice none;
+  EXPECT_FALSE(choose_penumbra(m, {20.0}, 0.0, 1.0, none));
+  // A cap bounds M.
+  DiscretizationChoice capped;
+  EXPECT_FALSE(choose_penumbra(m, {20.0}, 0.002, 1.0, capped, 16));
+  EXPECT_EQ(capped.penumbra_max, 16);
+}
+
+TEST(PenumbraBudget, ChosenOnlyWhenAskedAndCheaperOnCoarsePlants) {
+  const ErrorModel& m = fitted_error_model();
+  const SkyShare wheat = with_leaves(kOvercast, std::vector<double>(150, 20.0));
+  SkyShare today = wheat;
+  today.leaf_triangles.clear();
+  const DiscretizationChoice fixed = choose_discretization(m, today, 0.01);
+  EXPECT_EQ(fixed.penumbra_max, 0);
+  EXPECT_GT(fixed.samples, 1);
+  const DiscretizationChoice adaptive = choose_discretization(m, wheat, 0.01);
+  EXPECT_GT(adaptive.penumbra_max, 0);
+  EXPECT_EQ(adaptive.samples, 1);
+  EXPECT_TRUE(adaptive.met);
+  EXPECT_LE(adaptive.estimate.p95, 0.01);
+  EXPECT_LT(adaptive.rays_per_triangle, fixed.rays_per_triangle);
+  // Per mesh triangle: the flags follow the leaves.
+  Mesh mesh;
+  mesh.leaves = {{"small", -1, true}, {"big", -1, true}};
+  mesh.triangle_leaf = {0, 1, 1, 1};
+  mesh.triangles.resize(4);
+  DiscretizationChoice c = adaptive;
+  c.centroid_from_triangles = 3.0;
+  EXPECT_EQ(penumbra_centroid_triangles(mesh, {}, c), (std::vector<uint8_t>{0, 1, 1, 1}));
+  EXPECT_EQ(penumbra_centroid_triangles(mesh, {1, 1, 1, 0}, c), (std::vector<uint8_t>{0, 0, 0, 0}));
+  EXPECT_EQ(leaf_triangle_counts(mesh, {1, 1, 1, 0}), (std::vector<double>{1.0, 2.0}));
+}
+
+}  // namespace
+}  // namespace skyleaf

@@ -54,10 +54,17 @@ struct SkyShare {
   bool span = false;              ///< n matters (a span with a sun)
   double lit_fraction = 1.0;      ///< share of the span's steps with the sun up: sun lights ≈ lit · n
   double triangles_per_leaf = 1000.0;  ///< T: mean receiver triangles per receiving leaf (> 0)
+  /// T_L of each receiving leaf: with it, choose_discretization may pick adaptive
+  /// penumbra sampling with a per-leaf budget (choose_penumbra); empty: it does not.
+  std::vector<double> leaf_triangles;
+  int penumbra_cap = 256;  ///< the largest M choose_penumbra may pick (--penumbra MAX)
 };
 
 /// T of a plant: receiver triangles / receiving leaves (1 if there are none).
 double triangles_per_leaf(const Mesh& mesh, const std::vector<uint8_t>& receiver);
+
+/// T_L of every receiving leaf (receiver triangles of the leaf), in leaf order.
+std::vector<double> leaf_triangle_counts(const Mesh& mesh, const std::vector<uint8_t>& receiver);
 
 /// e_q(p, m, n); n is ignored unless share.span.
 ErrorEstimate estimate_error(const ErrorModel& model, const SkyShare& share, int lights, int samples, int steps);
@@ -70,6 +77,12 @@ struct DiscretizationChoice {
   double rays_per_triangle = 0.0;  ///< m · (p + sun lights + 1): the cost model
   SkyShare share;
   bool met = true;  ///< false: even the finest choice misses the tolerance (it is used anyway)
+  /// > 0: adaptive penumbra sampling (penumbra_flux.h) up to this many points on the
+  /// leaves that need it; `samples` is then 1.
+  int penumbra_max = 0;
+  /// With penumbra_max: a leaf of at least this many receiver triangles traces centroids
+  /// only (its m = 1 sampling term already meets the budget); +inf: no leaf does.
+  double centroid_from_triangles = 0.0;
 };
 
 /// The cheapest (p ∈ 16…65536 powers of 4, m ∈ the squares 1…256, n ∈ a ladder from
@@ -77,6 +90,39 @@ struct DiscretizationChoice {
 /// triangle (the sky's own time is paid once per sky and left out). Throws
 /// InputError for a tolerance outside (0, 1].
 DiscretizationChoice choose_discretization(const ErrorModel& model, const SkyShare& share, double tolerance);
+
+/// Assumed share of a plant's (triangle, light) pairs that straddle a shadow edge when
+/// costing adaptive penumbra sampling (measured 3–20 % on the study plants at M = 16:
+/// docs/penumbra.md); it only ranks choices, the rays cast are counted.
+constexpr double kAssumedPenumbraShare = 0.15;
+
+/// Sky thinning of a leaf (FluxOptions::sky_thinning_log4): the largest v with at least
+/// kThinTrianglesPerFace of the leaf's triangles tracing each face and each triangle
+/// tracing at least kThinFacesPerTriangle faces of the p-light sky (docs/penumbra.md).
+constexpr double kThinTrianglesPerFace = 64.0;
+constexpr double kThinFacesPerTriangle = 4.0;
+int sky_thinning_log4(double leaf_triangles, int lights);
+
+/// The per-leaf budget of adaptive penumbra sampling for a choice whose sky terms (p =
+/// choice.lights, and n) leave `sample_budget` (fraction) for the sampling term: a leaf
+/// of T_L triangles traces centroids if its m = 1 term g·(T_L/100)^−γ is within the
+/// budget; the other leaves sample penumbrae adaptively with the smallest M ∈ {16, 64,
+/// 256} (≤ cap) whose m = M term meets it for all of them (an adaptive pass is taken to
+/// be as accurate as the fixed m = M one, and sky thinning as costing no per-leaf
+/// accuracy: docs/penumbra.md measures both). Fills penumbra_max, centroid_from_triangles,
+/// the sampling part of the estimate (the worst leaf's term) and rays_per_triangle
+/// (per pair 1 for centroids, 4 + share·M otherwise, over each leaf's thinned sky plus
+/// `sun_lights` and the ground light). Returns false if even M = cap misses the budget.
+bool choose_penumbra(const ErrorModel& model, const std::vector<double>& leaf_triangles, double sample_budget,
+                     double sun_lights, DiscretizationChoice& choice, int cap = 256);
+
+/// Per mesh triangle, 1 where the choice traces centroids only (FluxOptions::penumbra_centroid).
+std::vector<uint8_t> penumbra_centroid_triangles(const Mesh& mesh, const std::vector<uint8_t>& receiver,
+                                                 const DiscretizationChoice& choice);
+
+/// Per mesh triangle, the leaf's sky thinning v at the choice's p (FluxOptions::sky_thinning_log4).
+std::vector<uint8_t> sky_thinning_triangles(const Mesh& mesh, const std::vector<uint8_t>& receiver,
+                                            const DiscretizationChoice& choice);
 
 /// The sky's shares, from a coarse sky (p = 4) of `conditions`: cheap, and p does not
 /// change f_d. triangles_per_leaf is left at its default for the caller to set.

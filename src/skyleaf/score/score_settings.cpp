@@ -1,6 +1,7 @@
 #include "skyleaf/score/score_settings.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/trace/penumbra_flux.h"
 #include "skyleaf/trace/periodic_tile.h"
 #include "skyleaf/trace/triangle_samples.h"
 
@@ -38,10 +39,18 @@ ScoreOptions resolve_score_settings(const ScoreSettings& f) {
     throw InputError("--samples " + std::to_string(f.samples) +
                      " is not a square number in [1, 1024] (1, 4, 9, 16, 25, …): samples stratify the triangle in k² parts");
   o.flux.samples = f.samples;
+  if (f.penumbra) {
+    if (f.samples != 1) throw InputError("--penumbra MAX chooses the sample points itself: it does not go with --samples");
+    if (!is_valid_penumbra_max(*f.penumbra))
+      throw InputError("--penumbra " + std::to_string(*f.penumbra) +
+                       " is not a square number in [4, 1024] (4, 9, 16, 25, …): the most points a shadow edge gets");
+    o.flux.penumbra_max = *f.penumbra;
+  }
   if (f.sides != "two" && f.sides != "front") throw InputError("--sides '" + f.sides + "' must be two or front");
   o.flux.sides = f.sides == "two" ? Sides::kTwo : Sides::kFront;
   o.receivers = f.receivers;
   if (f.refine) {
+    if (f.penumbra) throw InputError("--penumbra does not go with --refine yet: the refined sky samples at --samples");
     if (!(std::isfinite(*f.refine) && *f.refine >= 0.0 && *f.refine <= 1.0))
       throw InputError("--refine " + std::to_string(*f.refine) + " must be a relative tolerance in [0, 1], e.g. 0.01");
     o.refine = RefineOptions{};

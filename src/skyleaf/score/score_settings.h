@@ -18,6 +18,7 @@ struct ScoreSettings {
   std::string unit = "m";
   double north_deg = 0.0;
   std::optional<double> refine;  ///< --refine TOL: the adaptive sky
+  std::optional<int> penumbra;   ///< --penumbra MAX: adaptive penumbra sampling (penumbra_flux.h)
   bool periodic = false;         ///< --periodic: one tile of an infinite field
   std::optional<std::string> plot;  ///< --plot X,Y (m), with --periodic
 };

@@ -150,7 +150,8 @@ Canvas tradeoff_plot(const TradeoffStudy& s) {
     int colour = 0;
     for (const TradeoffPoint& p : s.points) {
       std::string label;
-      if (p.family == "baseline") label = p.label;
+      if (p.family == "baseline" || p.family == "tolerance") label = p.label;
+      else if (p.family == "penumbra") label = "penumbra M=" + std::to_string(p.samples);
       else if (s.span && p.steps != s.base_steps) label = "n sweep (p=" + std::to_string(p.lights) + ")";
       else label = "m=" + std::to_string(p.samples) + (s.span ? ", n=" + std::to_string(s.base_steps) : "");
       const bool is_new = std::none_of(series.begin(), series.end(), [&](const PlotSeries& x) { return x.label == label; });

@@ -1,12 +1,15 @@
 #include "skyleaf/study/tradeoff_study.h"
 
 #include "skyleaf/score/compare.h"
+#include "skyleaf/score/error_model.h"
 #include "skyleaf/core/error.h"
+#include "skyleaf/trace/penumbra_flux.h"
 #include "skyleaf/trace/triangle_samples.h"
 #include "skyleaf/trace/visibility.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <numeric>
 
 namespace skyleaf {
@@ -60,12 +63,17 @@ struct Scorer {
   TradeoffPoint score(const std::vector<Light>& lights, int m) const {
     FluxOptions f = flux;
     f.samples = m;
+    return score(lights, f);
+  }
+  TradeoffPoint score(const std::vector<Light>& lights, const FluxOptions& f) const {
+    const int m = f.samples;
     const auto t0 = std::chrono::steady_clock::now();
     const FluxResult r = compute_flux(mesh, receiver, lights, scene, f);
     TradeoffPoint point;
     point.trace_seconds = seconds_since(t0);
     point.samples = m;
     point.rays = r.rays;
+    point.pairs_refined = r.pairs_refined;
     point.traced_lights = traced_light_count(lights);
     point.error = leaf_error_stats(leaf_fluxes(mesh, r, receiver), reference.leaves, exclude_below);
     return point;
@@ -81,6 +89,13 @@ void validate(const TradeoffOptions& o) {
   for (int m : o.samples)
     if (!is_valid_sample_count(m))
       throw InputError("study sample count " + std::to_string(m) + " is not a square in [1, 1024]");
+  for (int m : o.penumbra)
+    if (!is_valid_penumbra_max(m))
+      throw InputError("study penumbra maximum " + std::to_string(m) + " is not a square in [4, 1024]");
+  for (double t : o.tolerances)
+    if (!(t > 0.0 && t <= 1.0)) throw InputError("study tolerance " + std::to_string(100.0 * t) + " % is outside (0, 100] %");
+  if (o.tolerance_penumbra != 0 && !is_valid_penumbra_max(o.tolerance_penumbra))
+    throw InputError("study --penumbra cap " + std::to_string(o.tolerance_penumbra) + " is not a square in [4, 1024]");
   for (int n : o.steps)
     if (n < 1 || n > kMaxTimeSteps)
       throw InputError("study step count " + std::to_string(n) + " is outside [1, " + std::to_string(kMaxTimeSteps) + "]");
@@ -216,6 +231,59 @@ TradeoffStudy run_tradeoff_study(const std::string& plant_path, const ScoreOptio
         study.points.push_back(point);
       }
   }
+  for (int p : options.penumbra.empty() ? std::vector<int>{} : options.lights) {
+    double sky_seconds = 0.0;
+    const Sky sky = sky_at(p, study.base_steps, sky_seconds);
+    for (int max : options.penumbra) {
+      FluxOptions f = score.flux;
+      f.penumbra_max = max;
+      DiscretizationChoice every_leaf;  // adaptive on every leaf, each leaf's sky thinning at this p
+      every_leaf.lights = p;
+      f.sky_thinning_log4 = sky_thinning_triangles(mesh, receiver, every_leaf);
+      TradeoffPoint point = scorer.score(sky.lights, f);
+      point.family = "penumbra";
+      point.lights = p;
+      point.samples = max;
+      point.steps = study.base_steps;
+      point.sky_seconds = sky_seconds;
+      point.label = "p=" + std::to_string(p) + " penumbra M=" + std::to_string(max) + " (every leaf, thinned)" +
+                    (study.base_steps > 0 ? " n=" + std::to_string(study.base_steps) : "");
+      study.points.push_back(point);
+    }
+  }
+  for (double tolerance : options.tolerances)
+    for (bool penumbra : {false, true}) {
+      if (penumbra && options.tolerance_penumbra == 0) continue;
+      SkyShare share = sky_share(options.conditions, options.discretize);
+      share.triangles_per_leaf = triangles_per_leaf(mesh, receiver);
+      if (penumbra) {
+        share.leaf_triangles = leaf_triangle_counts(mesh, receiver);
+        share.penumbra_cap = options.tolerance_penumbra;
+      }
+      const DiscretizationChoice c = choose_discretization(fitted_error_model(), share, tolerance);
+      double sky_seconds = 0.0;
+      const Sky sky = sky_at(c.lights, c.steps, sky_seconds);
+      FluxOptions f = score.flux;
+      f.samples = c.samples;
+      f.penumbra_max = c.penumbra_max;
+      if (c.penumbra_max > 0) {
+        f.penumbra_centroid = penumbra_centroid_triangles(mesh, receiver, c);
+        f.sky_thinning_log4 = sky_thinning_triangles(mesh, receiver, c);
+      }
+      TradeoffPoint point = scorer.score(sky.lights, f);
+      point.family = "tolerance";
+      point.lights = c.lights;
+      point.samples = c.penumbra_max > 0 ? c.penumbra_max : c.samples;
+      point.steps = c.steps;
+      point.sky_seconds = sky_seconds;
+      char pct[32];
+      std::snprintf(pct, sizeof pct, "%g", 100.0 * tolerance);
+      point.label = std::string("--tolerance ") + pct + (penumbra ? " --penumbra " + std::to_string(options.tolerance_penumbra) : "") +
+                    ": p=" + std::to_string(c.lights) +
+                    (c.penumbra_max > 0 ? " M=" + std::to_string(c.penumbra_max) : " m=" + std::to_string(c.samples)) +
+                    (c.steps > 0 ? " n=" + std::to_string(c.steps) : "") + (c.met ? "" : " (not met)");
+      study.points.push_back(point);
+    }
   if (!options.baselines.empty()) {
     // The baselines replace the diffuse lights of a sky fine enough that its own
     // diffuse error does not matter.

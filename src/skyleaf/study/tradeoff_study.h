@@ -40,6 +40,15 @@ struct TradeoffOptions {
   /// with the same diffuse horizontal irradiance and keeps the sun and ground lights
   /// (the keep-sun basis of compare.h), scored at m = the first of `samples`.
   std::vector<std::string> baselines{"uniform:9", "uniform:32"};
+  /// M of adaptive penumbra points (penumbra_flux.h, every receiver adaptive, each leaf's
+  /// sky thinning of error_model.h at that p), at each p of the grid and the grid's n;
+  /// empty: none.
+  std::vector<int> penumbra;
+  /// p95 tolerances (fractions) whose `skyleaf score --tolerance` choices are scored as
+  /// points: today's (fixed m) and, with `tolerance_penumbra` > 0, the one with
+  /// `--penumbra tolerance_penumbra` (adaptive penumbrae, per-leaf budget).
+  std::vector<double> tolerances;
+  int tolerance_penumbra = 256;
   ReferenceOptions reference = study_reference_options();
   int reference_steps = 3000;          ///< sun path of the reference (span only)
   int reference_diffuse_steps = 300;   ///< instants the reference's diffuse radiance averages
@@ -56,7 +65,7 @@ void validate(const TradeoffOptions& options);
 
 /// One point of the trade.
 struct TradeoffPoint {
-  std::string family;  ///< "sky" (the discretized sky) or "baseline"
+  std::string family;  ///< "sky" (the discretized sky), "baseline", "penumbra" (m: M) or "tolerance"
   std::string label;   ///< "p=256 m=1 n=100", or the baseline's label
   int lights = 0;      ///< p (sky faces), or the baseline's N
   int samples = 0;     ///< m
@@ -64,6 +73,7 @@ struct TradeoffPoint {
   std::size_t traced_lights = 0;  ///< lights traced: sky faces that carry light + sun + ground
   LeafErrorStats error;
   uint64_t rays = 0;
+  uint64_t pairs_refined = 0;  ///< penumbra points: (triangle side, light) pairs refined to M
   double sky_seconds = 0.0;    ///< make_sky wall time
   double trace_seconds = 0.0;  ///< compute_flux wall time
   bool pareto_median = false;  ///< on the front of (seconds, median error)

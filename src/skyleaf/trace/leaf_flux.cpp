@@ -1,17 +1,17 @@
 #include "skyleaf/trace/leaf_flux.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/trace/flux_accumulate.h"
 #include "skyleaf/trace/flux_receivers.h"
+#include "skyleaf/trace/penumbra_flux.h"
 #include "skyleaf/trace/triangle_samples.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
-#include <mutex>
 #include <string>
 
 namespace skyleaf {
@@ -22,23 +22,17 @@ FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, 
     throw InputError("--samples " + std::to_string(options.samples) +
                      " is not a square number in [1, 1024] (1, 4, 9, 16, 25, …): samples stratify the triangle in k² parts");
   SKYLEAF_CHECK(receiver.empty() || receiver.size() == mesh.triangle_count());
+  if (options.penumbra_max > 0) return compute_penumbra_flux(mesh, receiver, lights, visibility, options, progress);
   const int m = options.samples;
   const FluxReceivers r = gather_flux_receivers(mesh, receiver, m);
   const ShadowRayGeometry geometry = shadow_ray_geometry(mesh, options.ray_offset_m, visibility);
   const double offset = geometry.offset_m;
   const double t_far = geometry.t_far_m;
 
-  FluxResult result;
-  result.triangles.assign(mesh.triangle_count(), TriangleFlux{});
-  result.ray_offset_m = offset;
-  for (const Light& l : lights)
-    if (l.kind == LightKind::kSun) result.sun_excitance_w_m2 += l.excitance;
+  FluxResult result = empty_flux_result(mesh.triangle_count(), lights, offset);
 
   const std::size_t n = r.triangle.size();
-  // At most chunk_triangles per tile, fewer when that leaves a thread under 8 tiles.
-  const std::size_t threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
-  const std::size_t tile = std::min(std::max<std::size_t>((n + 8 * threads - 1) / (8 * threads), 64),
-                                    static_cast<std::size_t>(std::max(1, options.chunk_triangles)));
+  const std::size_t tile = flux_tile_size(n, options.chunk_triangles);
   const std::size_t tiles = (n + tile - 1) / tile;
   std::atomic<uint64_t> rays{0}, skipped{0};
   struct Scratch {
@@ -50,8 +44,7 @@ FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, 
     std::vector<TriangleFlux> sums;  // the tile's receivers, in tile order
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
-  std::mutex progress_mutex;
-  std::size_t tiles_done = 0, lights_reported = 0;
+  FluxTileProgress reporter(progress, lights.size(), tiles);
 
   // Tile-major: each task takes a tile of Morton-adjacent receivers through every light,
   // so the BVH nodes around the tile stay in cache from one light to the next (light-
@@ -95,33 +88,17 @@ FluxResult compute_flux(const Mesh& mesh, const std::vector<uint8_t>& receiver, 
           if (escaped == 0) continue;
           const std::size_t i = s.who[w];
           const double visible = static_cast<double>(escaped) / m;
-          const double irradiance = light.excitance * visible * s.cosine[w];
-          TriangleFlux& f = s.sums[i - first];
-          const double flux = irradiance * r.area_m2[i];
-          (s.back[w] ? f.back_w : f.front_w) += flux;
-          switch (light.kind) {
-            case LightKind::kSun:
-              f.sun_w += flux;
-              f.sun_seen_w_m2 += light.excitance * visible;
-              break;
-            case LightKind::kSky: f.sky_w += flux; break;
-            case LightKind::kGround: f.ground_w += flux; break;
-          }
+          add_light_flux(s.sums[i - first], light, visible, s.cosine[w], r.area_m2[i], s.back[w]);
         }
       }
       // Sums from zero in light order, moved out whole: the same bits as adding in place.
       for (std::size_t i = first; i < last; ++i) result.triangles[r.triangle[i]] = s.sums[i - first];  // one tile owns i
       rays += local_rays;
       skipped += local_skipped;
-      if (progress) {
-        // In light units, as the contract says: the share of the work done × lights.
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        const std::size_t done = lights.size() * ++tiles_done / tiles;
-        if (done > lights_reported && done < lights.size()) progress(lights_reported = done, lights.size());
-      }
+      reporter.tile_done();
     }
   });
-  if (progress && !lights.empty()) progress(lights.size(), lights.size());
+  reporter.finish();
   result.rays = rays;
   result.pairs_skipped = skipped;
   return result;

@@ -33,6 +33,20 @@ struct FluxOptions {
   /// 256 measured fastest (64–256 alike; 2048 about 9 % slower on 100 k triangles:
   /// bench/run.sh, docs/speed.md).
   int chunk_triangles = 256;
+  /// > 0: adaptive penumbra sampling (penumbra_flux.h, docs/penumbra.md) up to this many
+  /// points per (triangle side, light), a square ≥ 4; `samples` is then not used.
+  /// 0: every pair traces the `samples` points (the fixed pass).
+  int penumbra_max = 0;
+  /// With penumbra_max: per mesh triangle, non-zero = the triangle traces its centroid
+  /// alone, never refined (a leaf of so many triangles that their sampling errors
+  /// average out: the per-leaf budget of error_model.h); empty = none.
+  std::vector<uint8_t> penumbra_centroid;
+  /// With penumbra_max: per mesh triangle, v > 0 thins the sky lights by s = 4^v: the
+  /// triangle of rank r among its leaf's receivers (Morton order) traces sky light id k
+  /// only when (r + k) mod s = 0, with weight s, so each triangle sees one face in s of the
+  /// sky and its leaf all of them (a leaf of many triangles: rays follow the leaf, not
+  /// its triangle count; penumbra_flux.h). Sun and ground lights are never thinned. Empty: none.
+  std::vector<uint8_t> sky_thinning_log4;
 };
 
 /// What one triangle receives, W (or Lz·sr·m² in relative mode).
@@ -50,6 +64,7 @@ struct FluxResult {
   double sun_excitance_w_m2 = 0.0;      ///< Σ_s E_s over the sun lights
   uint64_t rays = 0;                    ///< shadow rays cast
   uint64_t pairs_skipped = 0;           ///< (triangle side, light) pairs facing away: no ray
+  uint64_t pairs_refined = 0;           ///< penumbra pass: pairs whose start points disagreed
   double ray_offset_m = 0.0;            ///< the offset used
 };
 
