@@ -14,8 +14,15 @@
 namespace skyleaf {
 namespace {
 
-const SkyShare kOvercast{1.0, false, 1.0};
-const SkyShare kClearDay{0.25, true, 0.7};
+SkyShare sky_share_of(double diffuse_fraction, bool span, double lit_fraction) {
+  SkyShare s;
+  s.diffuse_fraction = diffuse_fraction;
+  s.span = span;
+  s.lit_fraction = lit_fraction;
+  return s;
+}
+const SkyShare kOvercast = sky_share_of(1.0, false, 1.0);
+const SkyShare kClearDay = sky_share_of(0.25, true, 0.7);
 
 TEST(ErrorModel, FallsWithEveryKnob) {
   const ErrorModel& m = fitted_error_model();
@@ -146,8 +153,26 @@ TEST(CliScoreTolerance, PicksReportsAndRefusesConflicts) {
   EXPECT_LE(j["tolerance"]["estimated_p95"].get<double>(), 0.02);
   EXPECT_EQ(j["counts"]["lights"]["sky"].get<int>(), want.lights) << "the sky was made with the chosen p";
 
+  // With --penumbra the choice may sample penumbrae adaptively; it says so.
+  const test::CliResult pr = test::run_cli({"score", plant, "--model", "cie:1", "--dhi", "150", "--dni", "0",
+                                            "--sun-zenith", "50", "--sun-azimuth", "180", "--tolerance", "2",
+                                            "--penumbra", "256", "-o", dir / "out_penumbra"});
+  ASSERT_EQ(pr.code, 0) << pr.err;
+  SkyShare penumbra_share = share;
+  penumbra_share.leaf_triangles = {1.0, 1.0};
+  const DiscretizationChoice adaptive = choose_discretization(fitted_error_model(), penumbra_share, 0.02);
+  ASSERT_GT(adaptive.penumbra_max, 0);
+  EXPECT_NE(pr.out.find("--penumbra " + std::to_string(adaptive.penumbra_max)), std::string::npos) << pr.out;
+  const nlohmann::json jp = nlohmann::json::parse(test::read_file(dir / "out_penumbra/plant.summary.json"));
+  EXPECT_LT(jp["counts"]["rays"].get<double>(), j["counts"]["rays"].get<double>());
+
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"score", plant, "--tolerance", "1", "--lights", "64"},
+        {"score", plant, "--penumbra", "8"},
+        {"score", plant, "--penumbra", "16", "--samples", "4"},
+        {"score", plant, "--penumbra", "16", "--refine", "0.01", "-p", "64"},
+        {"study", plant, "--penumbra", "16"},
+        {"study", plant, "--grid-penumbra", "2"},
         {"score", plant, "--tolerance", "1", "--samples", "4"},
         {"score", plant, "--tolerance", "1", "--sky", dir.path().string()},
         {"score", plant, "--tolerance", "0"},
