@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Adaptive penumbra sampling (#15, docs/penumbra.md): `skyleaf study` on the bundled
-# maize, the sorghum, the wheat and a random-leaf canopy under one clear instant, with
+# maize, the sorghum, the wheat, a random-leaf canopy and the synthetic maize (16
+# connected components: stem and 15 leaves) under one clear instant, with
 # today's `--tolerance 1` choice and the `--tolerance 1 --penumbra 256` choice scored
 # side by side in one run against the Monte Carlo reference (single upward ground light,
 # as every point). Writes out/penumbra/<run>/ and prints the rows of the table in
@@ -24,8 +25,9 @@ declare -A runs=(
   [sorghum]="$shared/sorghum_mccormick_phenomenal/segmentedMesh.ply --unit mm --receivers (?!colour_0_255_255$).* --reference-se 0.1"
   [wheat]="$shared/wheat_helios_arbaro/wheat.obj --up y --receivers leaves:.* --leaf-sample 40 --reference-se 0.3"
   [canopy]="$out/canopy.obj --leaf-sample 60 --reference-se 0.3 --tolerances 2,5"
+  [synthetic]="$shared/maize_synthetic_phenomenal/synthetic_plant.ply --unit cm --reference-se 0.1 --tolerances 2,5"
 )
-order=(maize sorghum wheat canopy)
+order=(maize sorghum wheat canopy synthetic)
 selected=("$@")
 [[ ${#selected[@]} -gt 0 ]] || selected=("${order[@]}")
 for run in "${selected[@]}"; do
