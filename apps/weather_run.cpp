@@ -12,7 +12,7 @@ namespace skyleaf::cli {
 
 WeatherRequest resolve_weather_flags(const WeatherFlags& wf, const SkyFlags& sky, const ScoreOptions& scoring,
                                      const CLI::App& app) {
-  refuse_flags_weather_gives(app, {"--refine", "--tolerance", "--render"});
+  refuse_flags_weather_gives(app, {"--refine", "--penumbra", "--tolerance", "--render"});
   WeatherRequest r;
   r.file = weather_file_request(wf, sky, app);
   r.from = window_flag(sky.from, sky.tz);

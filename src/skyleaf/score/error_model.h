@@ -91,9 +91,9 @@ struct DiscretizationChoice {
 /// InputError for a tolerance outside (0, 1].
 DiscretizationChoice choose_discretization(const ErrorModel& model, const SkyShare& share, double tolerance);
 
-/// Assumed share of a plant's (triangle, light) pairs that straddle a shadow edge when
-/// costing adaptive penumbra sampling (measured 3–20 % on the study plants at M = 16:
-/// docs/penumbra.md); it only ranks choices, the rays cast are counted.
+/// Assumed share of a plant's (triangle, light) pairs whose 4 start points disagree when
+/// costing adaptive penumbra sampling (measured 0.2 % on the random-leaf canopy and 12 %
+/// on the wheat at p = 64: docs/penumbra.md); it only ranks choices, the rays cast are counted.
 constexpr double kAssumedPenumbraShare = 0.15;
 
 /// Sky thinning of a leaf (FluxOptions::sky_thinning_log4): the largest v with at least
