@@ -122,9 +122,12 @@ void check_fisheye_flags(const ScoreArgs& a, const CLI::App& app, ScoreOptions& 
 std::string penumbra_words(const DiscretizationChoice& c) {
   if (c.penumbra_max == 0) return "";
   const std::string head = "; --penumbra " + std::to_string(c.penumbra_max);
-  if (!(c.centroid_from_triangles < 1e15)) return head + " on every leaf";
+  const std::string thinning = "; sky faces thinned on leaves of " +
+                               std::to_string(static_cast<int>(4 * kThinTrianglesPerFace)) +
+                               " triangles or more (docs/penumbra.md)";
+  if (!(c.centroid_from_triangles < 1e15)) return head + " on every leaf" + thinning;
   return head + " on leaves under " + std::to_string(static_cast<long long>(std::ceil(c.centroid_from_triangles))) +
-         " triangles, centroids on the others";
+         " triangles, centroids on the others" + thinning;
 }
 
 void print_choice(std::ostream& out, const std::string& plant, const DiscretizationChoice& c) {
