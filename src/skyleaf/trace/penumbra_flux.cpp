@@ -68,10 +68,11 @@ FluxResult compute_penumbra_flux(const Mesh& mesh, const std::vector<uint8_t>& r
       rank[i] = seen[mesh.triangle_leaf[t]]++;
     }
   }
+  std::vector<Vec3> c;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t t = r.triangle[i];
-    std::vector<Vec3> c;
-    append_triangle_samples(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), 1, c);
+    c.clear();
+    append_triangle_samples(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), 1, c);  // as m = 1
     centroid[i] = c[0];
     single[i] = !centroid_only.empty() && centroid_only[t];
   }
