@@ -166,6 +166,15 @@ TEST(CliScoreTolerance, PicksReportsAndRefusesConflicts) {
   const nlohmann::json jp = nlohmann::json::parse(test::read_file(dir / "out_penumbra/plant.summary.json"));
   EXPECT_LT(jp["counts"]["rays"].get<double>(), j["counts"]["rays"].get<double>());
 
+  {
+    std::ofstream w(dir / "w.csv");
+    w << "time,ghi,dni,dhi\n2026-06-21T10:00Z,800,600,150\n";
+  }
+  const test::CliResult weather =
+      test::run_cli({"score", plant, "--weather", dir / "w.csv", "--penumbra", "16", "-o", dir / "out_weather"});
+  EXPECT_EQ(weather.code, 2) << weather.err;
+  EXPECT_NE(weather.err.find("--penumbra does not go with --weather"), std::string::npos) << weather.err;
+
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"score", plant, "--tolerance", "1", "--lights", "64"},
         {"score", plant, "--penumbra", "8"},
