@@ -14,8 +14,15 @@
 namespace skyleaf {
 namespace {
 
-const SkyShare kOvercast{1.0, false, 1.0};
-const SkyShare kClearDay{0.25, true, 0.7};
+SkyShare sky_share_of(double diffuse_fraction, bool span, double lit_fraction) {
+  SkyShare s;
+  s.diffuse_fraction = diffuse_fraction;
+  s.span = span;
+  s.lit_fraction = lit_fraction;
+  return s;
+}
+const SkyShare kOvercast = sky_share_of(1.0, false, 1.0);
+const SkyShare kClearDay = sky_share_of(0.25, true, 0.7);
 
 TEST(ErrorModel, FallsWithEveryKnob) {
   const ErrorModel& m = fitted_error_model();
@@ -146,8 +153,35 @@ TEST(CliScoreTolerance, PicksReportsAndRefusesConflicts) {
   EXPECT_LE(j["tolerance"]["estimated_p95"].get<double>(), 0.02);
   EXPECT_EQ(j["counts"]["lights"]["sky"].get<int>(), want.lights) << "the sky was made with the chosen p";
 
+  // With --penumbra the choice may sample penumbrae adaptively; it says so.
+  const test::CliResult pr = test::run_cli({"score", plant, "--model", "cie:1", "--dhi", "150", "--dni", "0",
+                                            "--sun-zenith", "50", "--sun-azimuth", "180", "--tolerance", "2",
+                                            "--penumbra", "256", "-o", dir / "out_penumbra"});
+  ASSERT_EQ(pr.code, 0) << pr.err;
+  SkyShare penumbra_share = share;
+  penumbra_share.leaf_triangles = {1.0, 1.0};
+  const DiscretizationChoice adaptive = choose_discretization(fitted_error_model(), penumbra_share, 0.02);
+  ASSERT_GT(adaptive.penumbra_max, 0);
+  EXPECT_NE(pr.out.find("--penumbra " + std::to_string(adaptive.penumbra_max)), std::string::npos) << pr.out;
+  const nlohmann::json jp = nlohmann::json::parse(test::read_file(dir / "out_penumbra/plant.summary.json"));
+  EXPECT_LT(jp["counts"]["rays"].get<double>(), j["counts"]["rays"].get<double>());
+
+  {
+    std::ofstream w(dir / "w.csv");
+    w << "time,ghi,dni,dhi\n2026-06-21T10:00Z,800,600,150\n";
+  }
+  const test::CliResult weather =
+      test::run_cli({"score", plant, "--weather", dir / "w.csv", "--penumbra", "16", "-o", dir / "out_weather"});
+  EXPECT_EQ(weather.code, 2) << weather.err;
+  EXPECT_NE(weather.err.find("--penumbra does not go with --weather"), std::string::npos) << weather.err;
+
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"score", plant, "--tolerance", "1", "--lights", "64"},
+        {"score", plant, "--penumbra", "8"},
+        {"score", plant, "--penumbra", "16", "--samples", "4"},
+        {"score", plant, "--penumbra", "16", "--refine", "0.01", "-p", "64"},
+        {"study", plant, "--penumbra", "16"},
+        {"study", plant, "--grid-penumbra", "2"},
         {"score", plant, "--tolerance", "1", "--samples", "4"},
         {"score", plant, "--tolerance", "1", "--sky", dir.path().string()},
         {"score", plant, "--tolerance", "0"},
@@ -156,6 +190,69 @@ TEST(CliScoreTolerance, PicksReportsAndRefusesConflicts) {
     EXPECT_EQ(b.code, 2) << bad.back() << ": " << b.err;
     EXPECT_FALSE(b.err.empty());
   }
+}
+
+}  // namespace
+}  // namespace skyleaf
+
+namespace skyleaf {
+namespace {
+
+SkyShare with_leaves(SkyShare s, std::vector<double> leaves) {
+  double all = 0.0;
+  for (double t : leaves) all += t;
+  s.triangles_per_leaf = all / static_cast<double>(leaves.size());
+  s.leaf_triangles = std::move(leaves);
+  return s;
+}
+
+TEST(PenumbraBudget, CoarseLeavesSampleAdaptivelyFineLeavesTraceCentroids) {
+  const ErrorModel& m = fitted_error_model();
+  DiscretizationChoice c;
+  ASSERT_TRUE(choose_penumbra(m, {20.0, 20.0, 5000.0}, 0.005, 1.0, c));
+  // g·(T/100)^−γ ≤ 0.005 from T = 100·(g/0.005)^(1/γ).
+  EXPECT_NEAR(c.centroid_from_triangles, 100.0 * std::pow(m.samples_p95.amplitude / 0.005, 1.0 / m.samples_p95.exponent),
+              1e-9);
+  EXPECT_LT(c.centroid_from_triangles, 5000.0);
+  EXPECT_GT(c.centroid_from_triangles, 20.0);
+  EXPECT_GE(c.penumbra_max, 16);
+  EXPECT_LE(c.estimate.p95, 0.005 + 1e-12);
+  // A tighter budget needs a larger M; none is enough for a budget of zero.
+  DiscretizationChoice tight;
+  ASSERT_TRUE(choose_penumbra(m, {20.0}, 0.002, 1.0, tight));
+  EXPECT_GT(tight.penumbra_max, c.penumbra_max);
+  DiscretizationChoice none;
+  EXPECT_FALSE(choose_penumbra(m, {20.0}, 0.0, 1.0, none));
+  // A cap bounds M.
+  DiscretizationChoice capped;
+  EXPECT_FALSE(choose_penumbra(m, {20.0}, 0.002, 1.0, capped, 16));
+  EXPECT_EQ(capped.penumbra_max, 16);
+}
+
+TEST(PenumbraBudget, ChosenOnlyWhenAskedAndCheaperOnCoarsePlants) {
+  const ErrorModel& m = fitted_error_model();
+  const SkyShare wheat = with_leaves(kOvercast, std::vector<double>(150, 20.0));
+  SkyShare today = wheat;
+  today.leaf_triangles.clear();
+  const DiscretizationChoice fixed = choose_discretization(m, today, 0.01);
+  EXPECT_EQ(fixed.penumbra_max, 0);
+  EXPECT_GT(fixed.samples, 1);
+  const DiscretizationChoice adaptive = choose_discretization(m, wheat, 0.01);
+  EXPECT_GT(adaptive.penumbra_max, 0);
+  EXPECT_EQ(adaptive.samples, 1);
+  EXPECT_TRUE(adaptive.met);
+  EXPECT_LE(adaptive.estimate.p95, 0.01);
+  EXPECT_LT(adaptive.rays_per_triangle, fixed.rays_per_triangle);
+  // Per mesh triangle: the flags follow the leaves.
+  Mesh mesh;
+  mesh.leaves = {{"small", -1, true}, {"big", -1, true}};
+  mesh.triangle_leaf = {0, 1, 1, 1};
+  mesh.triangles.resize(4);
+  DiscretizationChoice c = adaptive;
+  c.centroid_from_triangles = 3.0;
+  EXPECT_EQ(penumbra_centroid_triangles(mesh, {}, c), (std::vector<uint8_t>{0, 1, 1, 1}));
+  EXPECT_EQ(penumbra_centroid_triangles(mesh, {1, 1, 1, 0}, c), (std::vector<uint8_t>{0, 0, 0, 0}));
+  EXPECT_EQ(leaf_triangle_counts(mesh, {1, 1, 1, 0}), (std::vector<double>{1.0, 2.0}));
 }
 
 }  // namespace
