@@ -106,6 +106,7 @@ class Result:
 
 
 def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receivers: Optional[str] = None,
+          penumbra: Optional[int] = None,
           optics: Union[str, os.PathLike, None] = None, bounces: Optional[int] = None,
           scatter_tol: Optional[float] = None, scatter_rays: Optional[int] = None,
           ground_plane: Union[bool, float] = False, ground_cells: int = 256, ground_samples: int = 2) -> Result:
@@ -113,6 +114,10 @@ def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receiver
 
     Args:
         samples: sample points per triangle m, a square: 1 (centroid), 4, 9, ... (--samples).
+        penumbra: adaptive penumbra sampling (docs/penumbra.md; --penumbra MAX): each
+            triangle and light first traces 4 points, and MAX (a square, 4 ... 1024) only
+            where they disagree; a pair's result then equals ``samples=MAX``. Leave
+            ``samples`` at 1 with it. None: ``samples`` points everywhere.
         sides: "two" (both faces receive, reported apart) or "front" (--sides).
         receivers: a regular expression (ECMAScript) a leaf's whole name must match to
             receive; None: every leaf. The others still cast shadows (--receivers).
@@ -145,7 +150,8 @@ def score(scene: Scene, sky: Sky, samples: int = 1, sides: str = "two", receiver
         raise TypeError(f"scene must be a skyleaf.Scene, not {type(scene).__name__}")
     if not isinstance(sky, Sky):
         raise TypeError(f"sky must be a skyleaf.Sky, not {type(sky).__name__}")
-    return Result(_skyleaf.score(scene._native, sky._native, int(samples), sides, receivers or "",
+    return Result(_skyleaf.score(scene._native, sky._native, int(samples),
+                                 None if penumbra is None else int(penumbra), sides, receivers or "",
                                  None if optics is None else os.fspath(optics),
                                  None if bounces is None else int(bounces),
                                  None if scatter_tol is None else float(scatter_tol),

@@ -202,3 +202,23 @@ def test_python_equals_the_commands_files_for_the_same_inputs(cli, maize, tmp_pa
     assert summary["counts"] == r.summary["counts"]
     assert summary["inputs"]["samples_per_triangle"] == r.summary["inputs"]["samples_per_triangle"] == 4
     assert "energy_j" in r.leaves.dtype.names
+
+
+def test_penumbra_equals_the_command_and_refuses_what_it_refuses(cli, maize, tmp_path):
+    sky_args = ["--lat", "51.97", "--lon", "5.67", "--at", "2026-06-21T10:00:00Z", "-p", "64"]
+    out = tmp_path / "out"
+    subprocess.run([str(cli), "score", str(maize), *sky_args, "--penumbra", "64", "-o", str(out), "-q"], check=True)
+    sky = skyleaf.sky(lat=51.97, lon=5.67, at="2026-06-21T10:00:00Z", lights=64)
+    scene = skyleaf.Scene.from_file(maize)
+    r = skyleaf.score(scene, sky, penumbra=64)
+    faces = read_binary_ply(out / "maize.ply")["face"]
+    for name in r.triangles.dtype.names:
+        assert np.array_equal(faces[name], r.triangles[name]), name
+    # Fewer rays than tracing the 64 points everywhere, and not the centroid answer.
+    full = skyleaf.score(scene, sky, samples=64)
+    assert r.summary["counts"]["rays"] < full.summary["counts"]["rays"] / 4
+    assert not np.array_equal(r.triangles["flux_sun_w"], skyleaf.score(scene, sky).triangles["flux_sun_w"])
+    with pytest.raises(ValueError, match="--penumbra MAX chooses the sample points itself"):
+        skyleaf.score(scene, sky, samples=4, penumbra=64)
+    with pytest.raises(ValueError, match="--penumbra 5"):
+        skyleaf.score(scene, sky, penumbra=5)

@@ -208,10 +208,12 @@ struct GroundPlaneRequest {
   int cells = 256, samples = 2;
 };
 
-PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, const std::string& sides,
-                   const std::string& receivers, const ScatterRequest& scatter, const GroundPlaneRequest& ground) {
-  ScoreSettings settings;  // the CLI's --samples, --sides and --receivers, checked as it checks them
+PythonResult score(const PythonScene& scene, const PythonSky& sky, int samples, std::optional<int> penumbra,
+                   const std::string& sides, const std::string& receivers, const ScatterRequest& scatter,
+                   const GroundPlaneRequest& ground) {
+  ScoreSettings settings;  // the CLI's --samples, --penumbra, --sides and --receivers, checked as it checks them
   settings.samples = samples;
+  settings.penumbra = penumbra;
   settings.sides = sides;
   settings.receivers = receivers;
   ScoreOptions options = resolve_score_settings(settings);
@@ -301,15 +303,16 @@ void bind_plant(nb::module_& m) {
       });
 
   m.def("score",
-        [](const PythonScene& scene, const PythonSky& sky, int samples, const std::string& sides,
-           const std::string& receivers, std::optional<std::string> optics, std::optional<int> bounces,
-           std::optional<double> scatter_tol, std::optional<int> scatter_rays, bool ground_plane,
-           std::optional<double> ground_z, int ground_cells, int ground_samples) {
-          return score(scene, sky, samples, sides, receivers,
+        [](const PythonScene& scene, const PythonSky& sky, int samples, std::optional<int> penumbra,
+           const std::string& sides, const std::string& receivers, std::optional<std::string> optics,
+           std::optional<int> bounces, std::optional<double> scatter_tol, std::optional<int> scatter_rays,
+           bool ground_plane, std::optional<double> ground_z, int ground_cells, int ground_samples) {
+          return score(scene, sky, samples, penumbra, sides, receivers,
                        ScatterRequest{std::move(optics), bounces, scatter_tol, scatter_rays},
                        GroundPlaneRequest{ground_plane, ground_z, ground_cells, ground_samples});
         },
-        nb::arg("scene"), nb::arg("sky"), nb::arg("samples"), nb::arg("sides"), nb::arg("receivers"),
+        nb::arg("scene"), nb::arg("sky"), nb::arg("samples"), nb::arg("penumbra").none(), nb::arg("sides"),
+        nb::arg("receivers"),
         nb::arg("optics").none(), nb::arg("bounces").none(), nb::arg("scatter_tol").none(),
         nb::arg("scatter_rays").none(), nb::arg("ground_plane") = false, nb::arg("ground_z").none() = nb::none(),
         nb::arg("ground_cells") = 256, nb::arg("ground_samples") = 2);
