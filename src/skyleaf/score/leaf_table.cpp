@@ -1,33 +1,60 @@
 #include "skyleaf/score/leaf_table.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cstring>
-#include <unordered_map>
 
 namespace skyleaf {
 namespace {
 
-struct PositionHash {
-  std::size_t operator()(const Vec3& p) const {
-    uint64_t h = 1469598103934665603ull;
-    for (int i = 0; i < 3; ++i) {
-      uint64_t bits;
-      const double v = p[i] == 0.0 ? 0.0 : p[i];  // +0 and −0 weld
-      std::memcpy(&bits, &v, sizeof bits);
-      h = (h ^ bits) * 1099511628211ull;
-    }
-    return static_cast<std::size_t>(h);
+// A position's coordinates as integers that are equal exactly when the doubles are
+// (+0 and −0 weld; the mesh holds no NaN), in an order that groups equal positions.
+struct WeldKey {
+  uint64_t bits[3];
+  uint32_t vertex;
+  bool operator<(const WeldKey& o) const {
+    for (int i = 0; i < 3; ++i)
+      if (bits[i] != o.bits[i]) return bits[i] < o.bits[i];
+    return vertex < o.vertex;
+  }
+  bool same_position(const WeldKey& o) const {
+    return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2];
   }
 };
+
+// Each vertex's representative: the lowest-numbered vertex at the same position (real
+// plant files duplicate vertices along seams). A parallel sort rather than a hash map:
+// 10^6 vertices hash in a third of a second on one core.
+std::vector<uint32_t> weld_vertices(const Mesh& mesh) {
+  std::vector<WeldKey> keys(mesh.positions.size());
+  tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t v) {
+    for (int i = 0; i < 3; ++i) {
+      const double x = mesh.positions[v][i] == 0.0 ? 0.0 : mesh.positions[v][i];
+      std::memcpy(&keys[v].bits[i], &x, sizeof x);
+    }
+    keys[v].vertex = static_cast<uint32_t>(v);
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());  // a total order: the same for any thread count
+  std::vector<uint32_t> welded(keys.size());
+  for (std::size_t i = 0, first = 0; i < keys.size(); ++i) {
+    if (!keys[i].same_position(keys[first])) first = i;
+    welded[keys[i].vertex] = keys[first].vertex;
+  }
+  return welded;
+}
 
 }  // namespace
 
 std::vector<uint8_t> closed_shell_leaves(const Mesh& mesh) {
-  // Weld coincident vertices: real plant files duplicate them along seams.
-  std::unordered_map<Vec3, uint32_t, PositionHash> weld;
-  std::vector<uint32_t> welded(mesh.positions.size());
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-    welded[v] = weld.emplace(mesh.positions[v], static_cast<uint32_t>(weld.size())).first->second;
+  std::vector<uint32_t> leaf_triangles(mesh.leaves.size(), 0);
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) ++leaf_triangles[mesh.triangle_leaf[t]];
+  // Fewer than 4 triangles never close a shell: such leaves (a canopy of single
+  // triangles) need no edges at all.
+  std::vector<uint8_t> closed(mesh.leaves.size(), 0);
+  if (std::none_of(leaf_triangles.begin(), leaf_triangles.end(), [](uint32_t n) { return n >= 4; })) return closed;
+  const std::vector<uint32_t> welded = weld_vertices(mesh);
 
   // A leaf is a closed shell when every edge of it is used by exactly two of its
   // triangles. One sorted list of (leaf, edge) uses instead of a hash map per leaf:
@@ -39,12 +66,11 @@ std::vector<uint8_t> closed_shell_leaves(const Mesh& mesh) {
     bool operator<(const EdgeUse& o) const { return leaf != o.leaf ? leaf < o.leaf : edge < o.edge; }
     bool operator==(const EdgeUse& o) const { return leaf == o.leaf && edge == o.edge; }
   };
-  std::vector<uint32_t> leaf_triangles(mesh.leaves.size(), 0);
   std::vector<EdgeUse> uses;
   uses.reserve(3 * mesh.triangle_count());
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const uint32_t leaf = mesh.triangle_leaf[t];
-    ++leaf_triangles[leaf];
+    if (leaf_triangles[leaf] < 4) continue;
     for (int e = 0; e < 3; ++e) {
       uint64_t a = welded[mesh.triangles[t][static_cast<std::size_t>(e)]];
       uint64_t b = welded[mesh.triangles[t][static_cast<std::size_t>((e + 1) % 3)]];
@@ -53,7 +79,7 @@ std::vector<uint8_t> closed_shell_leaves(const Mesh& mesh) {
       uses.push_back({leaf, (a << 32) | b});
     }
   }
-  std::sort(uses.begin(), uses.end());
+  tbb::parallel_sort(uses.begin(), uses.end());  // equal uses are identical: any order of them is the same list
   std::vector<uint8_t> open(mesh.leaves.size(), 0);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i + 1;
@@ -61,7 +87,6 @@ std::vector<uint8_t> closed_shell_leaves(const Mesh& mesh) {
     if (j - i != 2) open[uses[i].leaf] = 1;
     i = j;
   }
-  std::vector<uint8_t> closed(mesh.leaves.size(), 0);
   for (std::size_t l = 0; l < mesh.leaves.size(); ++l) closed[l] = leaf_triangles[l] >= 4 && !open[l];
   return closed;
 }

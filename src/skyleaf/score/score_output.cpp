@@ -13,6 +13,7 @@
 #include "skyleaf/sky/sky_summary.h"
 
 #include <nlohmann/json.hpp>
+#include <tbb/parallel_invoke.h>
 
 #include <chrono>
 #include <cmath>
@@ -110,27 +111,42 @@ std::vector<std::pair<std::string, std::vector<double>>> face_properties(const P
 }
 
 std::string leaves_csv(const PlantScore& s, const SkySource& sky) {
-  std::ostringstream os;
-  os << "# skyleaf leaves of " << s.plant_path << "\n";
+  std::string os = "# skyleaf leaves of " + s.plant_path + "\n";
   if (sky.relative)
-    os << "# relative mode: flux columns are in units of Lz sr m2 and irradiance in Lz sr (relative to the zenith "
+    os += "# relative mode: flux columns are in units of Lz sr m2 and irradiance in Lz sr (relative to the zenith "
           "radiance Lz = 1), not W and W/m2\n";
-  os << "# flux in W over the whole leaf; irradiance = flux / one-sided leaf area (area_m2; half the triangle area "
+  os += "# flux in W over the whole leaf; irradiance = flux / one-sided leaf area (area_m2; half the triangle area "
         "for a closed-shell leaf)\n";
   const bool energy = sky.span_seconds > 0.0 && !sky.relative;
-  os << scene_column_names(s.layout.get()) << "leaf_id,name,triangles,area_m2,flux_w,irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,"
-        "flux_back_w,sunlit_fraction,closed_shell"
-     << (energy ? ",energy_j" : "") << (s.scatter ? scatter_leaf_header(*s.scatter) : "") << "\n";
+  os += scene_column_names(s.layout.get()) + "leaf_id,name,triangles,area_m2,flux_w,irradiance_w_m2,flux_sun_w,flux_sky_w,flux_ground_w,flux_front_w,"
+        "flux_back_w,sunlit_fraction,closed_shell" + (energy ? ",energy_j" : "") + (s.scatter ? scatter_leaf_header(*s.scatter) : "") + "\n";
+  os.reserve(os.size() + 160 * s.leaves.size());
+  // Appended in place, numbers by std::to_chars: a stream and a string per cell cost
+  // more than the whole leaf table at 10^5 leaves.
+  const auto number = [&os](double v) {
+    append_csv_number(os, v);
+    os += ',';
+  };
   for (const LeafFlux& l : s.leaves) {
-    os << scene_leaf_cells(s.layout.get(), l.leaf) << leaf_output_id(s.mesh, l.leaf) << ',' << csv_text(l.name) << ',' << l.triangles << ',' << csv_number(l.leaf_area_m2) << ','
-       << csv_number(l.flux_w) << ',' << csv_number(l.irradiance_w_m2) << ',' << csv_number(l.flux_sun_w) << ',' << csv_number(l.flux_sky_w) << ','
-       << csv_number(l.flux_ground_w) << ',' << csv_number(l.flux_front_w) << ',' << csv_number(l.flux_back_w) << ','
-       << csv_number(l.sunlit_fraction) << ',' << (l.closed_shell ? 1 : 0);
-    if (energy) os << ',' << csv_number(l.flux_w * sky.span_seconds);
-    if (s.scatter) os << scatter_leaf_cells(*s.scatter, l);
-    os << '\n';
+    os += scene_leaf_cells(s.layout.get(), l.leaf);
+    os += std::to_string(leaf_output_id(s.mesh, l.leaf));
+    os += ',';
+    os += csv_text(l.name);
+    os += ',';
+    os += std::to_string(l.triangles);
+    os += ',';
+    for (double v : {l.leaf_area_m2, l.flux_w, l.irradiance_w_m2, l.flux_sun_w, l.flux_sky_w, l.flux_ground_w,
+                     l.flux_front_w, l.flux_back_w, l.sunlit_fraction})
+      number(v);
+    os += l.closed_shell ? '1' : '0';
+    if (energy) {
+      os += ',';
+      append_csv_number(os, l.flux_w * sky.span_seconds);
+    }
+    if (s.scatter) os += scatter_leaf_cells(*s.scatter, l);
+    os += '\n';
   }
-  return os.str();
+  return os;
 }
 
 std::string score_summary_json(const PlantScore& s, const SkySource& sky, const ScoreOptions& options,
@@ -247,11 +263,16 @@ std::vector<std::string> write_score_outputs(const PlantScore& s, const SkySourc
   const std::filesystem::path base(out.out_dir);
   std::vector<std::string> written;
   const std::string ply = (base / (out.stem + ".ply")).string();
-  const std::vector<std::pair<std::string, std::vector<double>>> props = face_properties(s);
-  write_scored_ply(ply, s.mesh, props, true);
-  written.push_back(ply);
   const std::string leaves = (base / (out.stem + ".leaves.csv")).string();
-  write_text_atomically(leaves, leaves_csv(s, sky));
+  std::vector<std::pair<std::string, std::vector<double>>> props;
+  // The two tables are independent: built and written side by side (each atomically).
+  tbb::parallel_invoke(
+      [&] {
+        props = face_properties(s);
+        write_scored_ply(ply, s.mesh, props, true);
+      },
+      [&] { write_text_atomically(leaves, leaves_csv(s, sky)); });
+  written.push_back(ply);
   written.push_back(leaves);
   if (out.render) {
     std::vector<double> values = props[1].second;  // irradiance

@@ -7,6 +7,8 @@
 #include "skyleaf/sky/sky_map.h"
 #include "skyleaf/sky/sky_summary.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <filesystem>
 
 namespace skyleaf {
@@ -49,6 +51,7 @@ std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& di
   const std::filesystem::path base(dir);
   std::vector<std::string> written;
   auto path = [&](const std::string& name) { return (base / name).string(); };
+  auto preview_path = [&](const char* stem) { return path(std::string(stem) + "." + picture_extension(preview_format)); };
 
   write_lights_csv(path("lights.csv"), {sky.lights, sky.conditions.relative});
   written.push_back(path("lights.csv"));
@@ -57,8 +60,9 @@ std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& di
 
   const bool rel = sky.conditions.relative;
   const std::string radiance_units = rel ? "Lz (relative to the zenith radiance)" : "W m-2 sr-1";
-  const SkyMap radiance = render_radiance_map(sky.radiance, map_size);
-  const SkyMap lights = render_lights_map(sky.lights, sky.options.lights, map_size);
+  SkyMap radiance, lights;
+  tbb::parallel_invoke([&] { radiance = render_radiance_map(sky.radiance, map_size); },
+                       [&] { lights = render_lights_map(sky.lights, sky.options.lights, map_size); });
   struct Map {
     const char* exr;
     const char* preview;  // without the extension
@@ -69,17 +73,25 @@ std::vector<std::string> write_sky_outputs(const Sky& sky, const std::string& di
       {"sky_radiance.exr", "sky_radiance", radiance, "time-averaged sky radiance"},
       {"sky_lights.exr", "sky_lights", lights, "radiance-equivalent E_k / Omega_k of each sky light"},
   };
+  // The EXRs and the previews are independent files: written side by side, the previews
+  // in one task so that Cairo (fonts) is never entered from two threads at once.
+  tbb::parallel_invoke(
+      [&] {
+        for (const Map& m : maps) write_exr(path(m.exr), m.map.image, map_metadata(sky, m.quantity, radiance_units));
+      },
+      [&] {
+        for (const Map& m : maps) {
+          ScalarMapStyle style;
+          style.title = std::string(m.quantity) + ", " + sky.conditions.model.name() + ", p = " +
+                        std::to_string(sky.options.lights);
+          style.units = rel ? "Lz" : "W/m\xC2\xB2/sr";
+          style.sky_fisheye = true;
+          render_scalar_map(m.map.image, m.map.mask, style).save(preview_path(m.preview), preview_format);
+        }
+      });
   for (const Map& m : maps) {
-    write_exr(path(m.exr), m.map.image, map_metadata(sky, m.quantity, radiance_units));
     written.push_back(path(m.exr));
-    ScalarMapStyle style;
-    style.title = std::string(m.quantity) + ", " + sky.conditions.model.name() + ", p = " +
-                  std::to_string(sky.options.lights);
-    style.units = rel ? "Lz" : "W/m\xC2\xB2/sr";
-    style.sky_fisheye = true;
-    const std::string preview = path(std::string(m.preview) + "." + picture_extension(preview_format));
-    render_scalar_map(m.map.image, m.map.mask, style).save(preview, preview_format);
-    written.push_back(preview);
+    written.push_back(preview_path(m.preview));
   }
   return written;
 }
