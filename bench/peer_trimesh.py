@@ -12,4 +12,4 @@ for dx, dy, dz, e in lights:
     o = c[k] + (np.sign(cos[k]) * lift)[:, None] * n[k]
     hit = mesh.ray.intersects_any(o, np.tile(d, (len(o), 1)))
     total += e * np.sum(np.abs(cos[k]) * area[k] * ~hit); rays += len(o)
-print(f"total_flux_w {total!r} rays {rays}")
+print(f"total_flux_w {float(total)!r} rays {rays}")

@@ -7,6 +7,8 @@
 #   bash bench/run.sh '^large/'       # the 1 M-triangle canopy (tens of minutes)
 #   bash bench/run.sh 'targets'       # any Google Benchmark filter
 #   bash bench/run.sh e2e             # `skyleaf score` end to end (bench/end_to_end.sh)
+#   bash bench/run.sh peer            # against trimesh + embreex at equal rays (bench/peer_compare.sh)
+#   bash bench/run.sh radiance        # against rtrace at equal accuracy (bench/radiance_compare.sh)
 #
 # Environment: SKYLEAF_BENCH_TAG names the output files (default: from the filter),
 # SKYLEAF_BENCH_ARGS adds Google Benchmark flags.
@@ -22,6 +24,12 @@ cmake --build "$build" --parallel 2 --target skyleaf_bench skyleaf
 
 if [[ "$filter" == "e2e" ]]; then
   exec bash "$root/bench/end_to_end.sh" "$build/bin/skyleaf" "$out"
+fi
+if [[ "$filter" == "peer" ]]; then
+  exec bash "$root/bench/peer_compare.sh" "$build/bin/skyleaf" "$out/peer"
+fi
+if [[ "$filter" == "radiance" ]]; then
+  exec bash "$root/bench/radiance_compare.sh" "$build/bin/skyleaf" "$out/radiance"
 fi
 
 tag="${SKYLEAF_BENCH_TAG:-$(echo "${filter:-default}" | tr -c 'A-Za-z0-9_\n' '_' | sed 's/^_*//; s/_*$//')}"
