@@ -65,7 +65,7 @@ ratio = lambda a, b: statistics.median(r[a] / r[b] for r in runs)
 lines = ["| figure | median | runs |", "|---|---|---|"]
 def row(name, values, fmt):
     lines.append(f"| {name} | {fmt.format(statistics.median(values))} | {', '.join(fmt.format(v) for v in values)} |")
-row("rays (skyleaf = peer)", [r["rays"] for r in runs], "{:d}")
+row("rays (skyleaf = peer)", [r["rays"] for r in runs], "{:.0f}")
 row("skyleaf wall s", [r["skyleaf_wall_s"] for r in runs], "{:.3g}")
 row("skyleaf CPU s", [r["skyleaf_cpu_s"] for r in runs], "{:.3g}")
 row("peer wall s", [r["peer_wall_s"] for r in runs], "{:.3g}")
