@@ -1,6 +1,7 @@
 #include "skyleaf/score/leaf_table.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -111,6 +112,24 @@ TEST(LeafTable, NoLeafOfFourTrianglesNeedsNoEdges) {
   for (int i = 0; i < 5; ++i) add_square(mesh, Vec3{2.0 * i, 0, 0}, "s" + std::to_string(i));
   EXPECT_EQ(closed_shell_leaves(mesh), std::vector<uint8_t>(5, 0));
   EXPECT_TRUE(closed_shell_leaves(Mesh{}).empty());
+}
+
+TEST(LeafTable, TheSameForAnyThreadCount) {
+  // Enough vertices for the parallel sorts to split: 3000 cubes, every third open.
+  Mesh mesh;
+  for (int i = 0; i < 3000; ++i) add_cube(mesh, Vec3{2.0 * (i % 50), 2.0 * (i / 50), 0.0}, i % 2 == 0, std::to_string(i));
+  std::vector<uint8_t> expected(3000, 1);
+  for (std::size_t l = 0; l < 3000; l += 3) {
+    expected[l] = 0;
+    const auto it = std::find(mesh.triangle_leaf.begin(), mesh.triangle_leaf.end(), static_cast<uint32_t>(l));
+    const std::size_t t = static_cast<std::size_t>(it - mesh.triangle_leaf.begin());
+    mesh.triangles[t] = mesh.triangles[t + 1];  // a repeated triangle instead of one of its own
+  }
+  std::vector<uint8_t> one, two;
+  tbb::task_arena(1).execute([&] { one = closed_shell_leaves(mesh); });
+  tbb::task_arena(2).execute([&] { two = closed_shell_leaves(mesh); });
+  EXPECT_EQ(one, expected);
+  EXPECT_EQ(two, expected);
 }
 
 }  // namespace
