@@ -35,6 +35,8 @@ sky="$out/sky_p$lights"
 "$skyleaf" sky --model cie:12 --sun-zenith 34.4 --sun-azimuth 180 --dhi 100 --dni 500 -p "$lights" --ground none \
   -o "$sky" -q
 
+# The peer is a one-thread script: numpy's BLAS (the n @ d products) may not spread.
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 python3 - "$skyleaf" "$canopy" "$sky" "$out" "$repeats" "$venv/bin/python" "$root/bench/peer_trimesh.py" <<'PY'
 import json, os, resource, statistics, subprocess, sys, time
 skyleaf, canopy, sky, out, repeats, python, peer = sys.argv[1:]
@@ -50,7 +52,7 @@ for i in range(int(repeats)):
     score_dir = os.path.join(out, "score")
     sw, sc, _ = timed([skyleaf, "score", canopy, "--sky", sky, "--samples", "1", "-o", score_dir, "-q"])
     summary = json.load(open(os.path.join(score_dir, os.path.basename(canopy)[:-4] + ".summary.json")))
-    pw, pc, text = timed([python, peer, canopy, os.path.join(sky, "lights.csv")])
+    pw, pc, text = timed([python, peer, canopy, os.path.join(sky, "lights.csv")])  # numpy's BLAS held to one thread below
     words = text.split()
     peer_flux, peer_rays = float(words[1]), int(words[3])
     flux = summary["total"]["flux_w"]
