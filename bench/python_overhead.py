@@ -9,10 +9,11 @@ table, the arrays and the summary (also as the calling thread's CPU time, which 
 processes on a busy machine do not inflate); and update_vertices()'s wall time (the BVH
 update), which is not in the overhead.
 
-Measured (2-core AMD EPYC, load average ~5 from other builds): score() beyond the trace
-3.7 ms median wall, 3.6 ms CPU; update_vertices() 2.9 ms rebuilt, 0.41 ms refitted; the
-trace 14-17 ms. About 2 ms of the overhead is leaf_fluxes' closed-shell check
-(closed_shell_leaves welds and sorts the edges every call).
+Measured 2026-12-22 (2-core Intel Xeon, load average ~2), 1 000 steps: score() beyond the
+trace 2.38 ms median wall (max 5.0 ms), 2.36 ms CPU; update_vertices() 1.69 ms rebuilt;
+the trace 12.2 ms. (2026-12-21 on a 2-core AMD EPYC: 3.7 ms, before the closed-shell
+check's weld became a parallel sort.) The pytest suite runs this script for a few steps
+(python/tests/test_overhead.py) so that it keeps working; its figures are read here.
 
     PYTHONPATH=build/python build/venv/bin/python bench/python_overhead.py [--steps N] [--refit]
 """
@@ -50,6 +51,7 @@ def main():
     parser.add_argument("--steps", type=int, default=1000)
     parser.add_argument("--lights", type=int, default=16, help="sky faces p (the trace's cost, not the overhead's)")
     parser.add_argument("--refit", action="store_true", help="refit the BVH instead of rebuilding it")
+    parser.add_argument("--json", action="store_true", help="also print the medians (ms) as one JSON line")
     args = parser.parse_args()
 
     vertices, triangles, ids = grass(leaves=100, segments=50)
@@ -79,6 +81,11 @@ def main():
     print(f"  the same, calling thread's CPU: median {ms(overhead_cpu):.3f} ms (what a quiet machine's wall time would be)")
     print(f"  update_vertices():        median {ms(update):.3f} ms, mean {mean(update):.3f} ms")
     print(f"  trace:                    median {ms(trace):.3f} ms;  whole step median {ms(total):.3f} ms")
+    if args.json:
+        import json
+        print(json.dumps({"steps": args.steps, "triangles": len(triangles), "overhead_ms": ms(overhead),
+                          "overhead_cpu_ms": ms(overhead_cpu), "update_ms": ms(update), "trace_ms": ms(trace),
+                          "step_ms": ms(total)}))
 
 
 if __name__ == "__main__":

@@ -162,7 +162,7 @@ TEST(PenumbraFlux, SameBitsForAnyThreadCountAndTileSize) {
   o.penumbra_centroid.assign(s.mesh.triangle_count(), 0);
   for (std::size_t t = 0; t < o.penumbra_centroid.size(); t += 3) o.penumbra_centroid[t] = 1;
   o.sky_thinning_log4.assign(s.mesh.triangle_count(), 0);
-  for (std::size_t t = 1; t < o.sky_thinning_log4.size(); t += 2) o.sky_thinning_log4[t] = 1 + t % 3;
+  for (std::size_t t = 1; t < o.sky_thinning_log4.size(); t += 2) o.sky_thinning_log4[t] = static_cast<uint8_t>(1 + t % 3);
   FluxResult one;
   tbb::task_arena(1).execute([&] { one = compute_flux(s.mesh, {}, lights, occ, o); });
   for (int chunk : {64, 256, 1000}) {

@@ -159,6 +159,7 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
   j["plant"] = s.plant_path;
   j["inputs"] = {{"sky", sky.origin},
                  {"samples_per_triangle", options.flux.samples},
+                 {"penumbra_max", options.flux.penumbra_max},  // 0: off (docs/penumbra.md)
                  {"sides", options.flux.sides == Sides::kTwo ? "two" : "front"},
                  {"receivers", options.receivers.empty() ? std::string("(all leaves)") : options.receivers},
                  {"up", options.load.up == MeshLoadOptions::Up::kZ ? "z" : "y"},
@@ -191,13 +192,18 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                  {"leaf_source", r.leaf_source},
                  {"lights", {{"sky", lights[0]}, {"sun", lights[1]}, {"ground", lights[2]}}},
                  {"rays", s.flux.rays},
-                 {"pairs_facing_away", s.flux.pairs_skipped}};
+                 {"pairs_facing_away", s.flux.pairs_skipped},
+                 {"pairs_refined", s.flux.pairs_refined}};
   if (options.choice) {
     const DiscretizationChoice& c = *options.choice;
     j["tolerance"] = {{"p95_per_leaf", c.tolerance},
                       {"met", c.met},
                       {"lights", c.lights},
                       {"samples", c.samples},
+                      {"penumbra_max", c.penumbra_max},
+                      // Leaves of this many receiver triangles or more trace centroids only; null: none.
+                      {"centroid_from_triangles",
+                       std::isfinite(c.centroid_from_triangles) ? json(c.centroid_from_triangles) : json(nullptr)},
                       {"steps", c.steps},
                       {"estimated_median", c.estimate.median},
                       {"estimated_p95", c.estimate.p95},
