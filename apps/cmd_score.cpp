@@ -88,7 +88,9 @@ class ToleranceSkies {
       share.leaf_triangles = leaf_triangle_counts(mesh, receiver);
       share.penumbra_cap = *args_.scoring.penumbra;
     }
-    return choose_discretization(fitted_error_model(), share, *args_.tolerance_pct / 100.0);
+    DiscretizationChoice c = choose_discretization(fitted_error_model(), share, *args_.tolerance_pct / 100.0);
+    c.caveats = tolerance_caveats(share, mesh, receiver);
+    return c;
   }
   const SkySource& sky(const DiscretizationChoice& c) {
     const std::pair<int, int> key{c.lights, c.steps};
@@ -139,6 +141,7 @@ void print_choice(std::ostream& out, const std::string& plant, const Discretizat
       << penumbra_words(c)
       << (c.met ? "" : " (the finest choice: the tolerance is not met)")
       << "\n";
+  for (const std::string& caveat : c.caveats) out << "skyleaf score: " << plant << ": --tolerance may not hold: " << caveat << "\n";
 }
 
 void run_score(const ScoreArgs& a, const CLI::App& app, std::ostream& out, std::ostream& err) {

@@ -206,6 +206,40 @@ SkyShare with_leaves(SkyShare s, std::vector<double> leaves) {
   return s;
 }
 
+// The model keeps its promise on open leaves over day-long spans (docs/speed_accuracy.md);
+// a run outside that is told so, on stdout and in the summary, and still runs.
+TEST(CliScoreTolerance, SaysWhereTheModelMayNotHold) {
+  test::TempDir dir;
+  {
+    std::ofstream f(dir / "plant.obj");  // an open quad, and a closed tetrahedron (a shell leaf)
+    f << "v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\n"
+         "v 0 0 0.3\nv 0.2 0 0.3\nv 0 0.2 0.3\nv 0 0 0.5\n"
+         "g open\nf 1 2 3 4\ng shell\nf 5 7 6\nf 5 6 8\nf 6 7 8\nf 7 5 8\n";
+  }
+  const std::string plant = dir / "plant.obj";
+  auto run = [&](const std::string& dni, const std::string& receivers, const std::string& out) {
+    std::vector<std::string> args = {"score", plant, "--model", "cie:12", "--dhi", "150", "--dni", dni,
+                                     "--sun-zenith", "40", "--sun-azimuth", "180", "--tolerance", "5", "-o", dir / out};
+    if (!receivers.empty()) args.insert(args.end(), {"--receivers", receivers});
+    const test::CliResult r = test::run_cli(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return std::make_pair(r.out, nlohmann::json::parse(test::read_file(dir / (out + "/plant.summary.json")))["tolerance"]["caveats"]);
+  };
+  const auto [sun_out, sun] = run("600", "", "sun");
+  ASSERT_EQ(sun.size(), 2u) << sun_out;
+  EXPECT_NE(sun[0].get<std::string>().find("one instant with a sun"), std::string::npos);
+  EXPECT_NE(sun[1].get<std::string>().find("1 of 2 receiving leaves are closed shells"), std::string::npos);
+  EXPECT_NE(sun_out.find("--tolerance may not hold: one instant with a sun"), std::string::npos) << sun_out;
+  // Overcast (no sun) and only the open leaf receiving: nothing is known against it.
+  const auto [open_out, open] = run("0", "open", "open");
+  EXPECT_TRUE(open.empty()) << open;
+  EXPECT_EQ(open_out.find("may not hold"), std::string::npos) << open_out;
+  // The shell counts only when it receives.
+  const auto [shell_out, shell] = run("0", "shell", "shell");
+  ASSERT_EQ(shell.size(), 1u) << shell_out;
+  EXPECT_NE(shell[0].get<std::string>().find("1 of 1 receiving leaves"), std::string::npos);
+}
+
 TEST(PenumbraBudget, CoarseLeavesSampleAdaptivelyFineLeavesTraceCentroids) {
   const ErrorModel& m = fitted_error_model();
   DiscretizationChoice c;

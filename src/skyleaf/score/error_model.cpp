@@ -1,6 +1,7 @@
 #include "skyleaf/score/error_model.h"
 
 #include "skyleaf/core/error.h"
+#include "skyleaf/score/leaf_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -207,6 +208,29 @@ DiscretizationChoice choose_discretization(const ErrorModel& model, const SkySha
   if (std::isfinite(best.rays_per_triangle)) return best;
   finest.met = false;
   return finest;
+}
+
+std::vector<std::string> tolerance_caveats(const SkyShare& share, const Mesh& mesh, const std::vector<uint8_t>& receiver) {
+  std::vector<uint8_t> receiving(mesh.leaves.size(), 0);
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (receiver.empty() || receiver[t]) receiving[mesh.triangle_leaf[t]] = 1;
+  const std::vector<uint8_t> shell = closed_shell_leaves(mesh);
+  std::size_t receiving_leaves = 0, closed_shell_leaves = 0;
+  for (std::size_t l = 0; l < mesh.leaves.size(); ++l) {
+    receiving_leaves += receiving[l];
+    closed_shell_leaves += receiving[l] && shell[l];
+  }
+  std::vector<std::string> out;
+  if (!share.span && share.diffuse_fraction < 1.0)
+    out.push_back("one instant with a sun: the error model was fitted on day-long spans, and at one instant the "
+                  "p95 exceeded the target on the sorghum, the wheat and a synthetic maize; check it with skyleaf "
+                  "study, or score a span (docs/speed_accuracy.md)");
+  if (closed_shell_leaves > 0)
+    out.push_back(std::to_string(closed_shell_leaves) + " of " + std::to_string(receiving_leaves) +
+                  " receiving leaves are closed shells: the model's sampling term assumes open leaf surfaces and "
+                  "missed the target two- to fivefold on shell leaves; give --samples 16 or more for them "
+                  "(docs/speed_accuracy.md)");
+  return out;
 }
 
 SkyShare sky_share(const SkyConditions& conditions, const DiscretizeOptions& options) {

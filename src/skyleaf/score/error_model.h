@@ -24,9 +24,8 @@
 #include "skyleaf/sky/sky.h"
 
 #include <cstdint>
-#include <vector>
-
 #include <string>
+#include <vector>
 
 namespace skyleaf {
 
@@ -60,6 +59,13 @@ struct SkyShare {
   int penumbra_cap = 256;  ///< the largest M choose_penumbra may pick (--penumbra MAX)
 };
 
+/// What is known to break the model's promise (docs/speed_accuracy.md, "The error model
+/// on plants it was not fitted on"): it was fitted on day-long spans, and at one instant
+/// with a sun the measured p95 exceeded the target on three plants of five; its sampling
+/// term assumes open leaf surfaces, and leaves modelled as closed thin shells missed it
+/// two- to fivefold (shells as LeafFlux::closed_shell, among the receiving leaves).
+std::vector<std::string> tolerance_caveats(const SkyShare& share, const Mesh& mesh, const std::vector<uint8_t>& receiver);
+
 /// T of a plant: receiver triangles / receiving leaves (1 if there are none).
 double triangles_per_leaf(const Mesh& mesh, const std::vector<uint8_t>& receiver);
 
@@ -83,6 +89,9 @@ struct DiscretizationChoice {
   /// With penumbra_max: a leaf of at least this many receiver triangles traces centroids
   /// only (its m = 1 sampling term already meets the budget); +inf: no leaf does.
   double centroid_from_triangles = 0.0;
+  /// Where the fitted model is known not to keep its promise for this run
+  /// (tolerance_caveats); each a sentence for the user; empty: none known.
+  std::vector<std::string> caveats;
 };
 
 /// The cheapest (p ∈ 16…65536 powers of 4, m ∈ the squares 1…256, n ∈ a ladder from

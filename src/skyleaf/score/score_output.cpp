@@ -209,7 +209,8 @@ std::string score_summary_json(const PlantScore& s, const SkySource& sky, const 
                       {"estimated_p95", c.estimate.p95},
                       {"diffuse_fraction", c.share.diffuse_fraction},
                       {"rays_per_triangle_model", c.rays_per_triangle},
-                      {"model", "docs/speed_accuracy.md#error-model (discretization only; the ground light is not in it)"}};
+                      {"model", "docs/speed_accuracy.md#error-model (discretization only; the ground light is not in it)"},
+                      {"caveats", c.caveats}};
   }
   if (s.layout) {
     j["scene"] = scene_summary(*s.layout, s);
