@@ -2,6 +2,7 @@
 
 #include <skyleaf/core/error.h>
 #include <skyleaf/core/time_zone.h>
+#include <skyleaf/weather/weather_settings.h>
 
 #include <vector>
 
@@ -47,45 +48,32 @@ std::optional<UtcTime> window_flag(const std::string& text, const std::string& t
 }
 
 WeatherFileRequest weather_file_request(const WeatherFlags& wf, const SkyFlags& sky, const CLI::App& app) {
-  WeatherFileRequest r;
-  r.path = wf.file;
-  r.csv = is_csv_weather_path(wf.file);
-  r.year = wf.year;
-  if (!r.csv) {
-    for (const char* flag : {"--lat", "--lon", "--elevation", "--interval", "--interval-label", "--decomposition"})
-      if (given(app, flag))
-        throw InputError(std::string(flag) + " does not go with an EPW --weather file: its header gives the place and "
-                         "its rows are hourly, labelled by their end, with all of GHI, DNI and DHI");
-    r.epw_options.skip_missing = wf.skip_missing;
-    return r;
-  }
-  if (!given(app, "--lat") || !given(app, "--lon"))
-    throw InputError("--weather " + wf.file + ": a CSV weather file names no place: give --lat and --lon");
-  CsvWeatherOptions& o = r.csv_options;
-  o.site = {sky.latitude_deg, sky.longitude_deg, sky.elevation_m};
-  o.time_zone = sky.tz;
-  o.label = parse_interval_label(wf.interval_label);
-  o.interval_s = wf.interval_s;
-  o.skip_missing = wf.skip_missing;
-  o.decomposition = parse_decomposition_model(wf.decomposition);
-  return r;
+  WeatherSettings s;  // the place flags are sky flags: given or not, as an EPW file must know
+  s.file = wf.file;
+  if (given(app, "--lat")) s.latitude_deg = sky.latitude_deg;
+  if (given(app, "--lon")) s.longitude_deg = sky.longitude_deg;
+  if (given(app, "--elevation")) s.elevation_m = sky.elevation_m;
+  s.tz = sky.tz;
+  s.skip_missing = wf.skip_missing;
+  s.interval_s = wf.interval_s;
+  if (given(app, "--interval-label")) s.interval_label = wf.interval_label;
+  if (given(app, "--decomposition")) s.decomposition = wf.decomposition;
+  s.year = wf.year;
+  return resolve_weather_settings(s);
+}
+
+std::vector<std::string> given_flags(const CLI::App& app) {
+  std::vector<std::string> flags;
+  for (const CLI::Option* o : app.get_options())
+    if (o->count() > 0)
+      for (const std::string& name : o->get_lnames()) flags.push_back("--" + name);
+  return flags;
 }
 
 void refuse_flags_weather_gives(const CLI::App& app, std::initializer_list<const char*> also) {
-  std::vector<const char*> flags = {"--sky", "--pressure", "--temperature", "--at", "--steps", "--time-rule",
-                                    "--sun-zenith", "--sun-azimuth", "--relative", "--dhi", "--dni", "--aod380",
-                                    "--aod500", "--water", "--ozone", "--excitance"};
-  flags.insert(flags.end(), also.begin(), also.end());
-  for (const char* flag : flags)
-    if (given(app, flag))
-      throw InputError(std::string(flag) + " does not go with --weather: the weather file gives the place, the times "
-                       "and the irradiances (see docs/weather.md)");
+  skyleaf::refuse_flags_weather_gives(given_flags(app), std::vector<std::string>(also.begin(), also.end()));
 }
 
-void refuse_weather_only_flags(const CLI::App& app) {
-  for (const char* flag :
-       {"--skip-missing", "--interval", "--interval-label", "--decomposition", "--year", "--quantity", "--every"})
-    if (given(app, flag)) throw InputError(std::string(flag) + " goes with --weather");
-}
+void refuse_weather_only_flags(const CLI::App& app) { skyleaf::refuse_weather_only_flags(given_flags(app)); }
 
 }  // namespace skyleaf::cli

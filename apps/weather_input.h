@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace skyleaf::cli {
 
@@ -36,15 +37,19 @@ bool given(const CLI::App& app, const std::string& flag);
 /// --from or --to as an instant (in --tz when given); nullopt when empty.
 std::optional<UtcTime> window_flag(const std::string& text, const std::string& tz);
 
-/// Which reader and options --weather asks for. InputError for EPW with --lat, --lon,
-/// --elevation, --interval, --interval-label or --decomposition, CSV without --lat and --lon.
+/// Which reader and options --weather asks for: resolve_weather_settings
+/// (weather_settings.h) of the flags, with their messages.
 WeatherFileRequest weather_file_request(const WeatherFlags& weather, const SkyFlags& sky, const CLI::App& app);
 
-/// InputError for any sky flag the weather file replaces (the place, the times, the
-/// irradiances), and for each of `also`.
+/// The long flags of `app` given on the command line, with their dashes.
+std::vector<std::string> given_flags(const CLI::App& app);
+
+/// The library's refuse_flags_weather_gives of the flags given: InputError for any sky
+/// flag the weather file replaces (the place, the times, the irradiances), and for each of `also`.
 void refuse_flags_weather_gives(const CLI::App& app, std::initializer_list<const char*> also);
 
-/// InputError for a weather-only flag given without --weather.
+/// The library's refuse_weather_only_flags of the flags given: InputError for a
+/// weather-only flag given without --weather.
 void refuse_weather_only_flags(const CLI::App& app);
 
 }  // namespace skyleaf::cli

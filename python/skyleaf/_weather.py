@@ -6,7 +6,7 @@ from __future__ import annotations
 import datetime as _dt
 import json
 import os
-from typing import Any, Dict, Optional, Tuple, Union
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -41,21 +41,19 @@ def _iso(t: Optional[TimeLike]) -> str:
     raise TypeError(f"a time is an ISO 8601 str or a datetime, not {type(t).__name__}")
 
 
+def _given_flags(given: Dict[str, Any], flags: Dict[str, str]) -> List[str]:
+    """The command's flags of the arguments in ``given`` that are set (not None or False)."""
+    return [flag for name, flag in flags.items() if given.get(name) is not None and given.get(name) is not False]
+
+
 def refuse_weather_replaced(given: Dict[str, Any]) -> None:
     """ValueError, with the command's message, for a sky argument a weather file replaces."""
-    for name, flag in WEATHER_REPLACES.items():
-        value = given.get(name)
-        if value is not None and value is not False:
-            raise ValueError(f"{flag} does not go with --weather: the weather file gives the place, the times and the "
-                             "irradiances (see docs/weather.md)")
+    _skyleaf.refuse_flags_weather_gives(_given_flags(given, WEATHER_REPLACES))
 
 
 def refuse_weather_only(given: Dict[str, Any]) -> None:
     """ValueError, with the command's message, for a weather-only argument without a weather file."""
-    for name, flag in WEATHER_ONLY.items():
-        value = given.get(name)
-        if value is not None and value is not False:
-            raise ValueError(f"{flag} goes with --weather")
+    _skyleaf.refuse_weather_only_flags(_given_flags(given, WEATHER_ONLY))
 
 
 def weather_kwargs(weather: PathLike, *, lat=None, lon=None, elevation=None, tz=None, at=None, start=None, end=None,

@@ -141,6 +141,22 @@ def test_the_weather_sky_refuses_what_the_command_refuses(kwargs, message):
         skyleaf.sky(weather=EPW, **{"year": 2026, **kwargs})
 
 
+@pytest.mark.parametrize("kwargs, flags", [
+    (dict(weather=EPW, lat=40.0), ["--weather", str(EPW), "--lat", "40"]),
+    (dict(weather=EPW, excitance="mean", dhi=100.0), ["--weather", str(EPW), "--excitance", "mean", "--dhi", "100"]),
+    (dict(weather=ROOT / "w.csv"), ["--weather", str(ROOT / "w.csv")]),
+    (dict(year=2026, interval=60.0), ["--year", "2026", "--interval", "60"]),
+])
+def test_the_weather_checks_give_the_commands_message_word_for_word(cli, tmp_path, kwargs, flags):
+    # One library function checks both (weather/weather_settings.h): the same text, the
+    # same flag first when several are given.
+    run = subprocess.run([str(cli), "sky", *flags, "-o", str(tmp_path / "sky")], capture_output=True, text=True)
+    assert run.returncode == 2
+    with pytest.raises(ValueError) as e:
+        skyleaf.sky(**kwargs)
+    assert run.stderr == f"skyleaf: {e.value}\n"
+
+
 def test_weather_only_arguments_need_a_weather_file():
     with pytest.raises(ValueError, match="--skip-missing goes with --weather"):
         skyleaf.sky(skip_missing=True)

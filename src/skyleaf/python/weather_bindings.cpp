@@ -22,6 +22,7 @@
 #include <skyleaf/sky/sky_settings.h>
 #include <skyleaf/weather/cumulative_sky_output.h>
 #include <skyleaf/weather/weather_file.h>
+#include <skyleaf/weather/weather_settings.h>
 
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
@@ -54,35 +55,20 @@ std::optional<UtcTime> instant(const std::string& text, const std::string& tz) {
   return tz.empty() ? parse_utc_time(text) : parse_zone_local_time(text, tz);
 }
 
-// apps/weather_input.cpp's weather_file_request, with its messages.
+// The CLI's weather flags, resolved as apps/weather_input.cpp resolves them.
 WeatherFileRequest file_request(const WeatherArgs& a) {
-  static const SkySettings kDefaults;
-  WeatherFileRequest r;
-  r.path = a.path;
-  r.csv = is_csv_weather_path(a.path);
-  r.year = a.year;
-  if (!r.csv) {
-    const std::pair<const char*, bool> epw_refused[] = {
-        {"--lat", a.lat.has_value()}, {"--lon", a.lon.has_value()}, {"--elevation", a.elevation.has_value()},
-        {"--interval", a.interval_s.has_value()}, {"--interval-label", a.interval_label.has_value()},
-        {"--decomposition", a.decomposition.has_value()}};
-    for (const auto& [flag, set] : epw_refused)
-      if (set)
-        throw InputError(std::string(flag) + " does not go with an EPW --weather file: its header gives the place and "
-                         "its rows are hourly, labelled by their end, with all of GHI, DNI and DHI");
-    r.epw_options.skip_missing = a.skip_missing;
-    return r;
-  }
-  if (!a.lat || !a.lon)
-    throw InputError("--weather " + a.path + ": a CSV weather file names no place: give --lat and --lon");
-  CsvWeatherOptions& o = r.csv_options;
-  o.site = {*a.lat, *a.lon, a.elevation.value_or(kDefaults.elevation_m)};
-  o.time_zone = a.tz;
-  o.label = parse_interval_label(a.interval_label.value_or("ending"));
-  o.interval_s = a.interval_s;
-  o.skip_missing = a.skip_missing;
-  o.decomposition = parse_decomposition_model(a.decomposition.value_or("erbs"));
-  return r;
+  WeatherSettings s;
+  s.file = a.path;
+  s.latitude_deg = a.lat;
+  s.longitude_deg = a.lon;
+  s.elevation_m = a.elevation;
+  s.tz = a.tz;
+  s.skip_missing = a.skip_missing;
+  s.interval_s = a.interval_s;
+  s.interval_label = a.interval_label;
+  s.decomposition = a.decomposition;
+  s.year = a.year;
+  return resolve_weather_settings(s);
 }
 
 // The window: --from/--to, or `at` alone as the step holding that instant ([at, at + 1 s)).
@@ -284,6 +270,12 @@ WeatherArgs weather_args(const std::string& path, std::optional<double> lat, std
 }  // namespace
 
 void bind_weather(nb::module_& m) {
+  // The checks of skyleaf.sky()'s arguments against a weather file, on the CLI flags
+  // those arguments stand for (python/skyleaf/_weather.py maps them).
+  m.def("refuse_flags_weather_gives", [](const std::vector<std::string>& given) { refuse_flags_weather_gives(given); },
+        nb::arg("given"));
+  m.def("refuse_weather_only_flags", [](const std::vector<std::string>& given) { refuse_weather_only_flags(given); },
+        nb::arg("given"));
   // The weather keywords, shared by both functions (None: not given).
 #define SKYLEAF_WEATHER_ARGS                                                                                  \
   nb::arg("weather"), nb::arg("lat").none(), nb::arg("lon").none(), nb::arg("elevation").none(), nb::arg("tz"), \
