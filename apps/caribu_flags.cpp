@@ -4,11 +4,7 @@
 
 #include <skyleaf/caribu/caribu_lights.h>
 #include <skyleaf/caribu/can_reader.h>
-#include <skyleaf/caribu/pattern_reader.h>
 #include <skyleaf/core/error.h>
-#include <skyleaf/score/scene_score.h>
-
-#include <chrono>
 
 namespace skyleaf::cli {
 
@@ -35,32 +31,12 @@ void resolve_caribu_flags(const CaribuFlags& f, const std::vector<std::string>& 
   if (f.pattern.empty()) return;
   if (app.count("--periodic") > 0 || app.count("--plot") > 0)
     throw InputError("--pattern FILE sets the periodic tile: it does not go with --periodic or --plot");
-  options.periodic = PeriodicOptions{};
-  options.periodic->plot = pattern_plot_size(read_pattern(f.pattern, options.load.unit_to_m));
+  options.periodic = pattern_periodic(f.pattern, options.load.unit_to_m);
 }
 
 std::optional<SkySource> caribu_sky(const CaribuFlags& f) {
   if (f.light.empty()) return std::nullopt;
   return caribu_sky_source(f.light);
-}
-
-PreparedPlant load_can_plant(const std::string& path, const MeshLoadOptions& load) {
-  const auto start = std::chrono::steady_clock::now();
-  CanScene can = read_can(path, CanReadOptions{load.unit_to_m});
-  PreparedPlant p;
-  p.plant_path = path;
-  p.mesh = std::move(can.mesh);
-  p.report = std::move(can.report);
-  p.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return p;
-}
-
-PlantScore score_can_plant(const std::string& path, const SkySource& sky, const ScoreOptions& options,
-                           const FluxProgress& progress) {
-  PreparedPlant p = load_can_plant(path, options.load);
-  const std::vector<uint8_t> receiver = plant_receivers(p, options);
-  build_scene(p, options.periodic);
-  return trace_plant(p, receiver, sky, options, progress);
 }
 
 }  // namespace skyleaf::cli

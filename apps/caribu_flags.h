@@ -2,6 +2,7 @@
 /// CARIBU's inputs on `skyleaf score` (docs/caribu.md): a `.can` plant file, `--light
 /// FILE` for the sky and `--pattern FILE` for the periodic tile. The formats are read by
 /// the caribu layer; this only routes flags and files to it.
+#include <skyleaf/score/can_plant.h>
 #include <skyleaf/score/score.h>
 
 #include <CLI/CLI.hpp>
@@ -27,12 +28,5 @@ void resolve_caribu_flags(const CaribuFlags& flags, const std::vector<std::strin
 
 /// The sky of --light, if given.
 std::optional<SkySource> caribu_sky(const CaribuFlags& flags);
-
-/// A .can file loaded as a plant (read_can with options.load's unit).
-PreparedPlant load_can_plant(const std::string& path, const MeshLoadOptions& load);
-
-/// load_can_plant, plant_receivers, build_scene, trace_plant: score_plant for a .can.
-PlantScore score_can_plant(const std::string& path, const SkySource& sky, const ScoreOptions& options,
-                           const FluxProgress& progress);
 
 }  // namespace skyleaf::cli

@@ -12,6 +12,7 @@
 #include <skyleaf/caribu/caribu_lights.h>
 #include <skyleaf/caribu/opt_reader.h>
 #include <skyleaf/caribu/pattern_reader.h>
+#include <skyleaf/score/can_plant.h>
 #include <skyleaf/score/score_settings.h>
 
 #include <nanobind/stl/string.h>
@@ -48,18 +49,13 @@ nb::tuple label_columns(const std::vector<CanLabel>& labels) {
 nb::tuple read_can_scene(const std::string& path, const std::string& unit, const std::string& pattern) {
   const double to_m = unit_to_m(unit);
   auto s = std::make_unique<PythonScene>();
-  CanScene can;
+  CanPlant can;
   {
     nb::gil_scoped_release release;
-    can = read_can(path, CanReadOptions{to_m});
+    can = read_can_plant(path, to_m);
     std::optional<PeriodicOptions> periodic;
-    if (!pattern.empty()) {
-      periodic = PeriodicOptions{};
-      periodic->plot = pattern_plot_size(read_pattern(pattern, to_m));
-    }
-    s->plant.plant_path = path;
-    s->plant.mesh = std::move(can.mesh);
-    s->plant.report = std::move(can.report);
+    if (!pattern.empty()) periodic = pattern_periodic(pattern, to_m);
+    s->plant = std::move(can.plant);
     s->periodic = periodic.has_value();
     build_scene(s->plant, periodic);
   }

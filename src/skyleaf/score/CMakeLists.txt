@@ -1,1 +1,1 @@
-skyleaf_layer(score PUBLIC skyleaf_trace skyleaf_weather skyleaf_scene skyleaf_scatter PRIVATE nlohmann_json::nlohmann_json)
+skyleaf_layer(score PUBLIC skyleaf_trace skyleaf_weather skyleaf_scene skyleaf_scatter skyleaf_caribu PRIVATE nlohmann_json::nlohmann_json)
