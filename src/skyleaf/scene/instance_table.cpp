@@ -1,11 +1,9 @@
 #include "skyleaf/scene/instance_table.h"
 
+#include "skyleaf/core/csv_cell.h"
 #include "skyleaf/core/csv_reader.h"
 #include "skyleaf/core/error.h"
-#include "skyleaf/core/number_text.h"
 #include "skyleaf/core/text_file.h"
-
-#include <cmath>
 
 namespace skyleaf {
 
@@ -17,7 +15,7 @@ std::vector<SceneInstance> parse_instance_table(const std::string& text, const s
   int column[4] = {-1, -1, -1, -1};
   for (std::size_t i = 0; i < records[0].cells.size(); ++i) {
     const CsvCell& c = records[0].cells[i];
-    const std::string where = name + ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
+    const std::string where = csv_cell_where(name, c);
     int k = 0;
     while (k < 4 && c.text != kNames[k]) ++k;
     if (k == 4) throw InputError(where + ": unknown column '" + c.text + "' (known: x,y,z,rot_deg)");
@@ -38,9 +36,7 @@ std::vector<SceneInstance> parse_instance_table(const std::string& text, const s
     for (int k = 0; k < 4; ++k) {
       if (column[k] < 0) continue;
       const CsvCell& c = row.cells[static_cast<std::size_t>(column[k])];
-      if (!parse_double(c.text, v[k]) || !std::isfinite(v[k]))
-        throw InputError(name + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": " + kNames[k] +
-                         " '" + c.text + "' is not a finite number");
+      v[k] = csv_finite_cell(name, c, kNames[k]);
     }
     out.push_back({Vec3(v[0], v[1], v[2]), v[3], row.line});
   }

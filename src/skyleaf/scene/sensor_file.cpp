@@ -1,5 +1,6 @@
 #include "skyleaf/scene/sensor_file.h"
 
+#include "skyleaf/core/csv_cell.h"
 #include "skyleaf/core/csv_reader.h"
 #include "skyleaf/core/error.h"
 #include "skyleaf/core/number_text.h"
@@ -17,16 +18,7 @@ constexpr int kRequired = 7;
 const char* const kNames[kColumns] = {"name", "x", "y", "z", "nx", "ny", "nz", "x2", "y2", "z2", "points"};
 constexpr int kPoints = 10;
 
-std::string at(const std::string& file, const CsvCell& c) {
-  return file + ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
-}
-
-double finite_number(const std::string& file, const CsvCell& c, const char* column) {
-  double v = 0.0;
-  if (!parse_double(c.text, v) || !std::isfinite(v))
-    throw InputError(at(file, c) + ": " + column + " '" + c.text + "' is not a finite number");
-  return v;
-}
+std::string at(const std::string& file, const CsvCell& c) { return csv_cell_where(file, c); }
 
 // The bar's point count: an integer in [2, kMaxBarPoints].
 int bar_points(const std::string& file, const CsvCell& c) {
@@ -77,7 +69,7 @@ std::vector<SensorSpec> parse_sensor_csv(const std::string& text, const std::str
     if (s.name.empty()) throw InputError(at(name, cell(0)) + ": a sensor needs a name");
     if (!names.insert(s.name).second) throw InputError(at(name, cell(0)) + ": sensor name '" + s.name + "' twice");
     double v[kPoints];
-    for (int k = 1; k < kRequired; ++k) v[k] = finite_number(name, cell(k), kNames[k]);
+    for (int k = 1; k < kRequired; ++k) v[k] = csv_finite_cell(name, cell(k), kNames[k]);
     s.position_m = Vec3(v[1], v[2], v[3]);
     const Vec3 n(v[4], v[5], v[6]);
     const double length = glm::length(n);
@@ -92,7 +84,7 @@ std::vector<SensorSpec> parse_sensor_csv(const std::string& text, const std::str
       if (filled != 0 && filled != kColumns - kRequired)
         throw InputError(line_at + ": a bar needs all of x2,y2,z2,points (leave all four empty for a point sensor)");
       if (filled > 0) {
-        for (int k = kRequired; k < kPoints; ++k) v[k] = finite_number(name, cell(k), kNames[k]);
+        for (int k = kRequired; k < kPoints; ++k) v[k] = csv_finite_cell(name, cell(k), kNames[k]);
         s.end_m = Vec3(v[7], v[8], v[9]);
         s.points = bar_points(name, cell(kPoints));
         if (s.end_m == s.position_m) throw InputError(line_at + ": the bar's two ends are the same point");
