@@ -4,6 +4,7 @@ is asserted (the suite runs on shared machines); what is checked is that every p
 measured and adds up: the step is the update plus score(), score() is the trace plus the
 overhead."""
 import json
+import math
 import os
 import pathlib
 import subprocess
@@ -18,7 +19,10 @@ def test_the_overhead_benchmark_runs_and_its_parts_add_up():
     assert "score() beyond the trace" in out
     m = json.loads(out.strip().splitlines()[-1])
     assert m["steps"] == 5 and m["triangles"] == 10000
-    for key in ("overhead_ms", "overhead_cpu_ms", "update_ms", "trace_ms", "step_ms"):
-        assert 0.0 < m[key] < 60_000.0, key
+    for key in ("overhead_ms", "update_ms", "trace_ms", "step_ms"):  # wall times
+        assert math.isfinite(m[key]) and m[key] > 0.0, key
+    # The calling thread's CPU less the trace's wall time: below 0 when TBB's workers did
+    # the trace while this thread waited (a busy machine); finite is all that holds.
+    assert math.isfinite(m["overhead_cpu_ms"])
     # Medians of sums are not sums of medians; a step still holds its update and its trace.
     assert m["step_ms"] >= m["trace_ms"] and m["step_ms"] >= m["update_ms"]
