@@ -4,6 +4,7 @@
 // physical range, a leaf above a reflecting ground against the open ground's light, and
 // the refused combinations (exit 2, the message checked).
 #include "cli_run.h"
+#include "skyleaf/report/exr.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -197,6 +198,13 @@ TEST(CliScatter, ALeafAboveAReflectingGroundGetsTheGroundsLight) {
   const double open = j.at("ground_plane").at("mean_irradiance_w_m2").at("open_total");
   // The summary names the albedo the plane scattered with: the optics file's, per band.
   EXPECT_EQ(j.at("ground_plane").at("albedo").at("per_band").at("par").get<double>(), 0.3);
+  // So does the map's header, and not the sky's broadband albedo (0.2 by default).
+  skyleaf::ExrMetadata meta;
+  skyleaf::read_exr(dir / "out/leaf.ground.exr", &meta);
+  std::map<std::string, double> numbers(meta.numbers.begin(), meta.numbers.end());
+  EXPECT_EQ(numbers.count("skyleafAlbedo"), 0u);
+  ASSERT_EQ(numbers.count("skyleafAlbedo_par"), 1u);
+  EXPECT_EQ(numbers.at("skyleafAlbedo_par"), 0.3);
   const Table t = read_table(dir / "out/leaf.leaves.csv");
   ASSERT_EQ(t.rows.size(), 1u);
   EXPECT_EQ(t.at(0, "par_direct_ground_w"), 0.0) << "the transport carries the ground, not the direct pass";

@@ -4,6 +4,7 @@
 
 #include "skyleaf/report/exr.h"
 #include "skyleaf/score/ground_output.h"
+#include "skyleaf/score/scatter_output.h"
 
 #include <gtest/gtest.h>
 
@@ -50,6 +51,41 @@ TEST(GroundOutput, TheMapIsATopViewNorthUpEastRight) {
   EXPECT_DOUBLE_EQ(j["mean_irradiance_w_m2"]["total"].get<double>(), 110.0);
   EXPECT_EQ(j["gap_fraction"]["sun"], "undefined");
   EXPECT_DOUBLE_EQ(j["gap_fraction"]["sky"].get<double>(), 1.0 / 6.0);
+}
+
+double metadata_number(const ExrMetadata& meta, const std::string& name, bool* found) {
+  *found = false;
+  for (const auto& [key, value] : meta.numbers)
+    if (key == name) {
+      *found = true;
+      return value;
+    }
+  return 0.0;
+}
+
+TEST(GroundOutput, TheHeaderHoldsTheAlbedoUsed) {
+  // Without optics, the sky's broadband albedo; with the plane in the scattering, the
+  // optics file's per band and no broadband one (it was not used).
+  test::TempDir dir;
+  SkySource sky;
+  bool found = false;
+  write_ground_outputs(corner_ground(), sky, dir / "", "sky");
+  ExrMetadata meta;
+  read_exr(dir / "sky.ground.exr", &meta);
+  EXPECT_EQ(metadata_number(meta, "skyleafAlbedo", &found), 0.25);
+  EXPECT_TRUE(found);
+  write_ground_outputs(corner_ground(), sky, dir / "", "optics", {{"par", 0.147}, {"far-red", 0.31}});
+  meta = {};
+  read_exr(dir / "optics.ground.exr", &meta);
+  metadata_number(meta, "skyleafAlbedo", &found);
+  EXPECT_FALSE(found) << "the sky's albedo was not used";
+  EXPECT_EQ(metadata_number(meta, "skyleafAlbedo_par", &found), 0.147);
+  EXPECT_TRUE(found);
+  EXPECT_EQ(metadata_number(meta, "skyleafAlbedo_" + band_column_prefix("far-red"), &found), 0.31);
+  EXPECT_TRUE(found);
+  bool source = false;
+  for (const auto& [key, value] : meta.strings) source |= key == "skyleafAlbedoSource" && value.find("optics") != std::string::npos;
+  EXPECT_TRUE(source);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace skyleaf::test {
 
@@ -42,5 +43,22 @@ inline void write_file(const std::string& path, const std::string& contents) {
 }
 
 inline std::string test_data(const std::string& name) { return std::string(SKYLEAF_TEST_DATA) + "/" + name; }
+
+/// The rows of a CSV text, comment lines (#) and empty ones left out, split at commas
+/// (no quoted cells).
+inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    std::string cell;
+    while (std::getline(l, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
 
 }  // namespace skyleaf::test

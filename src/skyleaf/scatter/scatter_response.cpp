@@ -6,7 +6,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <string>
 
@@ -19,6 +21,46 @@ namespace {
 /// the nodes (another surface, the ground below, the sky: each counted on the light
 /// that leaves, bounces 0 … N − 1) and what is left in flight after bounce N.
 enum Extra { kIncident, kAbsorbedOther, kBeyondOther, kBeyondGround, kBeyondSky, kInFlight, kExtras };
+
+/// The scattered response of every reported leaf through the rays k ≡ group (mod groups)
+/// of each emitter alone, `bounces` bounces: node-major [node × L + i]. The same
+/// iteration as the full run's scattered columns, on a thinner ray set.
+std::vector<double> group_scattered_response(const ScatterRays& rays, const NodeOptics& o,
+                                             const std::vector<long>& leaf_of_node, std::size_t L, uint64_t groups,
+                                             uint64_t group, int bounces) {
+  const std::size_t nodes = rays.node_count();
+  std::vector<double> x(nodes * L, 0.0), y(nodes * L, 0.0), g(nodes * L, 0.0);
+  for (std::size_t n = 0; n < nodes; ++n)
+    if (leaf_of_node[n] >= 0) x[n * L + static_cast<std::size_t>(leaf_of_node[n])] = 1.0;
+  for (int bounce = 1; bounce <= bounces; ++bounce) {
+    for (std::size_t e = 0; e < rays.emitters.size(); ++e) {
+      double* ye = &y[rays.emitters[e] * L];
+      std::fill(ye, ye + L, 0.0);
+      const uint64_t k_all = rays.first_ray[e + 1] - rays.first_ray[e];
+      if (k_all <= group) continue;
+      for (uint64_t k = group; k < k_all; k += groups) {
+        const uint32_t d = rays.destination[rays.first_ray[e] + k];
+        if (d >= nodes) continue;
+        const double* xd = &x[static_cast<std::size_t>(d) * L];
+        for (std::size_t i = 0; i < L; ++i) ye[i] += xd[i];
+      }
+      const double in_use = static_cast<double>((k_all - group + groups - 1) / groups);
+      for (std::size_t i = 0; i < L; ++i) ye[i] /= in_use;
+    }
+    for (std::size_t n = 0; n < nodes; ++n) {
+      const double rho = o.reflectance[n], tau = o.transmittance[n];
+      const double* yn = &y[n * L];
+      const double* yo = &y[(n ^ 1u) * L];
+      double* xn = &x[n * L];
+      double* gn = &g[n * L];
+      for (std::size_t i = 0; i < L; ++i) {
+        xn[i] = rho * yn[i] + tau * yo[i];
+        gn[i] += xn[i];
+      }
+    }
+  }
+  return g;
+}
 
 }  // namespace
 
@@ -154,6 +196,26 @@ ScatterResponse scatter_response(const Mesh& mesh, const ScatterRays& rays, cons
     w[c.absorbed_ground()] = gn[x0 + kBeyondGround];
     w[c.escaped()] = gn[x0 + kBeyondSky];
     w[c.in_flight()] = x[n * F + x0 + kInFlight];
+  }
+
+  // The error's groups: the full run's bounces on each group's rays, so that their
+  // spread is sampling alone (as scatter_band's). One task per group: the same bits for
+  // any thread count.
+  uint64_t k_min = std::numeric_limits<uint64_t>::max();
+  for (std::size_t e = 0; e < rays.emitters.size(); ++e) k_min = std::min(k_min, rays.first_ray[e + 1] - rays.first_ray[e]);
+  const uint64_t G = options.error_groups > 1 ? static_cast<uint64_t>(options.error_groups) : 0;
+  if (G > 1 && L > 0 && !rays.emitters.empty() && k_min >= 2 * G && out.bounces > 0) {
+    std::vector<long> leaf_of(nodes);
+    for (std::size_t n = 0; n < nodes; ++n) leaf_of[n] = leaf_of_node(n);
+    std::vector<std::vector<double>> per_group(G);
+    tbb::parallel_for(uint64_t{0}, G, [&](uint64_t gi) {
+      per_group[gi] = group_scattered_response(rays, o, leaf_of, L, G, gi, out.bounces);
+    });
+    out.groups = static_cast<int>(G);
+    out.group_scattered.assign(nodes * G * L, 0.0);
+    for (std::size_t n = 0; n < nodes; ++n)
+      for (uint64_t gi = 0; gi < G; ++gi)
+        std::copy_n(&per_group[gi][n * L], L, &out.group_scattered[(n * G + gi) * L]);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

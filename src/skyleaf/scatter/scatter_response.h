@@ -42,6 +42,13 @@ struct ScatterResponse {
   std::vector<double> weights;
   int bounces = 0;
   bool converged = false;
+  /// The statistical error's groups (ScatterOptions::error_groups G; 0: no estimate, as
+  /// the forward transport: G < 2 or an emitter with fewer than 2G rays). Ray k of each
+  /// emitter is in group k mod G; each group's scattered response runs the same bounces
+  /// on its rays alone. Node-major: [node × G·L + g·L + i], leaf i's scattered response
+  /// in group g.
+  int groups = 0;
+  std::vector<double> group_scattered;
   double seconds = 0.0;
 };
 

@@ -4,6 +4,7 @@
 #include "skyleaf/core/csv_format.h"
 #include "skyleaf/report/exr.h"
 #include "skyleaf/report/scalar_map.h"
+#include "skyleaf/score/scatter_output.h"
 
 #include <filesystem>
 #include <limits>
@@ -89,7 +90,7 @@ std::string ground_csv(const GroundScore& g, const SkySource& sky) {
 }
 
 std::vector<std::string> write_ground_outputs(const GroundScore& g, const SkySource& sky, const std::string& out_dir,
-                                              const std::string& stem) {
+                                              const std::string& stem, const std::vector<BandAlbedo>& band_albedo) {
   const std::filesystem::path base(out_dir);
   const GroundGrid& grid = g.map.grid;
   const FloatImage image = irradiance_image(g.map);
@@ -97,7 +98,14 @@ std::vector<std::string> write_ground_outputs(const GroundScore& g, const SkySou
   ExrMetadata meta;
   meta.strings = {{"skyleafQuantity", "ground irradiance (sun + sky), top view, north up, x east"}, {"skyleafUnits", units}};
   meta.numbers = {{"skyleafZ_m", grid.z_m},          {"skyleafX0_m", grid.x0_m},         {"skyleafY0_m", grid.y0_m},
-                  {"skyleafCellX_m", grid.cell_x_m}, {"skyleafCellY_m", grid.cell_y_m}, {"skyleafAlbedo", g.albedo}};
+                  {"skyleafCellX_m", grid.cell_x_m}, {"skyleafCellY_m", grid.cell_y_m}};
+  if (band_albedo.empty()) {
+    meta.numbers.push_back({"skyleafAlbedo", g.albedo});
+  } else {
+    for (const BandAlbedo& b : band_albedo) meta.numbers.push_back({"skyleafAlbedo_" + band_column_prefix(b.band), b.albedo});
+    meta.strings.push_back({"skyleafAlbedoSource", "the optics file (--optics), per band: the plane took part in the "
+                                                   "scattering with these; the sky's albedo was not used"});
+  }
   const std::string exr = (base / (stem + ".ground.exr")).string();
   write_exr(exr, image, meta);
   ScalarMapStyle style;

@@ -20,10 +20,20 @@ nlohmann::ordered_json ground_plane_json(const GroundScore& ground, const SkySou
 /// sun / no sky to divide by).
 std::string ground_csv(const GroundScore& ground, const SkySource& sky);
 
+/// A band's ground albedo as the scattering used it (--optics with the plane taking part).
+struct BandAlbedo {
+  std::string band;
+  double albedo = 0.0;
+};
+
 /// Writes OUT/<stem>.ground.exr (channel Y: sun + sky irradiance per cell, north up,
-/// with the grid in its header), .ground.png and .ground.csv, each atomically; returns
-/// the paths. Throws IoError.
+/// with the grid and the albedo used in its header), .ground.png and .ground.csv, each
+/// atomically; returns the paths. The header's albedo is skyleafAlbedo (the sky's
+/// broadband one), or, given `band_albedo` (the plane scattered with the optics file's),
+/// skyleafAlbedo_<B> per band B (band_column_prefix) and skyleafAlbedoSource saying so,
+/// with no skyleafAlbedo: the sky's was not used. Throws IoError.
 std::vector<std::string> write_ground_outputs(const GroundScore& ground, const SkySource& sky,
-                                              const std::string& out_dir, const std::string& stem);
+                                              const std::string& out_dir, const std::string& stem,
+                                              const std::vector<BandAlbedo>& band_albedo = {});
 
 }  // namespace skyleaf

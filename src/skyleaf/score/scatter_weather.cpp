@@ -38,22 +38,36 @@ WeatherScatterModel weather_scatter_model(const PreparedPlant& plant, const std:
   options.tolerance = settings.tolerance;
   options.max_bounces = settings.max_bounces;
   m.columns.leaves = leaves.size();
-  const std::size_t nodes = 2 * mesh.triangle_count(), c = m.columns.count(), width = m.width();
-  m.weights.assign(nodes * width, 0.0);
+  const std::size_t nodes = 2 * mesh.triangle_count(), c = m.columns.count(), L = leaves.size();
+  std::vector<ScatterResponse> responses;
   for (std::size_t b = 0; b < m.resolved.bands.size(); ++b) {
-    const ScatterResponse r = scatter_response(mesh, rays, m.resolved.bands[b], leaves, options);
+    responses.push_back(scatter_response(mesh, rays, m.resolved.bands[b], leaves, options));
+    const ScatterResponse& r = responses.back();
     m.bounces.push_back(r.bounces);
     m.converged.push_back(r.converged);
     m.response_seconds += r.seconds;
-    for (std::size_t n = 0; n < nodes; ++n)
-      std::copy_n(&r.weights[n * c], c, &m.weights[n * width + b * c]);
   }
+  // The error's groups only where every band has them (the ray set is the same, so a
+  // band lacks them only when it ran no bounce).
+  m.groups = static_cast<std::size_t>(responses.empty() ? 0 : responses.front().groups);
+  for (const ScatterResponse& r : responses)
+    if (static_cast<std::size_t>(r.groups) != m.groups) m.groups = 0;
+  const std::size_t width = m.width(), traced = m.traced_width(), G = m.groups;
+  m.weights.assign(nodes * traced, 0.0);
+  for (std::size_t b = 0; b < responses.size(); ++b) {
+    const ScatterResponse& r = responses[b];
+    for (std::size_t n = 0; n < nodes; ++n) {
+      std::copy_n(&r.weights[n * c], c, &m.weights[n * traced + b * c]);
+      if (G > 0) std::copy_n(&r.group_scattered[n * G * L], G * L, &m.weights[n * traced + width + b * G * L]);
+    }
+  }
+  responses.clear();
   t0 = std::chrono::steady_clock::now();
   m.sky_faces = sky_faces;
-  m.sky = weighted_daylight_coefficients(mesh, m.weights, width, directions, *plant.scene, flux);
+  m.sky = weighted_daylight_coefficients(mesh, m.weights, traced, directions, *plant.scene, flux);
   m.coefficient_rays += m.sky.rays;
-  m.unit_ground.assign(width, 0.0);
-  for (std::size_t f = 0; f < width; ++f)
+  m.unit_ground.assign(traced, 0.0);
+  for (std::size_t f = 0; f < traced; ++f)
     for (std::size_t k = 0; k < ground_moments.size(); ++k)
       m.unit_ground[f] += glm::dot(ground_moments[k], m.sky.at(sky_faces + k, f));
   m.coefficient_seconds = seconds_since(t0);
@@ -64,7 +78,7 @@ void add_weather_scatter_suns(WeatherScatterModel& m, const PreparedPlant& plant
                               const FluxOptions& flux) {
   if (suns.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
-  const WeightedCoefficients c = weighted_daylight_coefficients(plant.mesh, m.weights, m.width(), suns, *plant.scene, flux);
+  const WeightedCoefficients c = weighted_daylight_coefficients(plant.mesh, m.weights, m.traced_width(), suns, *plant.scene, flux);
   m.suns.insert(m.suns.end(), c.values.begin(), c.values.end());
   m.sun_count += suns.size();
   m.coefficient_rays += c.rays;
@@ -72,18 +86,39 @@ void add_weather_scatter_suns(WeatherScatterModel& m, const PreparedPlant& plant
 }
 
 std::vector<double> weather_scatter_step(const WeatherScatterModel& m, const StepSky& sky, std::size_t sun) {
-  const std::size_t width = m.width(), c = m.columns.count();
-  std::vector<double> v(width, 0.0);
-  for (std::size_t f = 0; f < width; ++f) {
+  const std::size_t width = m.width(), traced = m.traced_width(), c = m.columns.count();
+  const std::size_t per_band_groups = m.groups * m.columns.leaves;
+  std::vector<double> v(traced, 0.0);
+  for (std::size_t f = 0; f < traced; ++f) {
     double s = 0.0;
     for (std::size_t k = 0; k < sky.face_moment_w_m2.size(); ++k) s += glm::dot(sky.face_moment_w_m2[k], m.sky.at(k, f));
     s += sky.ground_excitance_w_m2 * m.unit_ground[f];
-    if (sun != SIZE_MAX) s += sky.sun_excitance_w_m2 * glm::dot(sky.sun, m.suns[sun * width + f]);
-    v[f] = m.shares[f / c] * s;
+    if (sun != SIZE_MAX) s += sky.sun_excitance_w_m2 * glm::dot(sky.sun, m.suns[sun * traced + f]);
+    v[f] = m.shares[f < width ? f / c : (f - width) / per_band_groups] * s;
   }
   for (std::size_t b = 0; b < m.shares.size(); ++b)
     for (std::size_t f = 0; f < 2 * m.columns.leaves; ++f) v[b * c + f] = std::max(0.0, v[b * c + f]);
+  for (std::size_t f = width; f < traced; ++f) v[f] = std::max(0.0, v[f]);
   return v;
+}
+
+std::vector<double> weather_scatter_errors(const WeatherScatterModel& m, const double* g) {
+  return weather_scatter_errors(m.shares.size(), m.groups, m.columns.leaves, g);
+}
+
+std::vector<double> weather_scatter_errors(std::size_t bands, std::size_t G, std::size_t L, const double* g) {
+  std::vector<double> e(bands * L, 0.0);
+  if (G < 2) return e;
+  const double gd = static_cast<double>(G);
+  for (std::size_t b = 0; b < bands; ++b)
+    for (std::size_t i = 0; i < L; ++i) {
+      double mean = 0.0, var = 0.0;
+      for (std::size_t k = 0; k < G; ++k) mean += g[(b * G + k) * L + i];
+      mean /= gd;
+      for (std::size_t k = 0; k < G; ++k) var += (g[(b * G + k) * L + i] - mean) * (g[(b * G + k) * L + i] - mean);
+      e[b * L + i] = std::sqrt(var / (gd - 1.0) / gd);
+    }
+  return e;
 }
 
 double weather_scatter_balance_error(const WeatherScatterModel& m, const std::vector<double>& v, std::size_t band) {

@@ -28,7 +28,11 @@ struct WeatherScatterModel {
   std::vector<int> bounces;           ///< per band: of its response
   std::vector<uint8_t> converged;     ///< per band
   ResponseColumns columns;            ///< one band's functionals; band b's are at b × columns.count()
-  std::vector<double> weights;        ///< node-major, every band's columns side by side
+  /// The statistical error's ray groups (ScatterResponse::groups, the same for every
+  /// band; 0: no estimate). Their columns follow the functionals: band b's group g's
+  /// leaf i at width() + (b × groups + g) × leaves + i.
+  std::size_t groups = 0;
+  std::vector<double> weights;        ///< node-major, traced_width() columns: every band's, then the groups'
   std::size_t sky_faces = 0;          ///< p: the first directions are the sky's, then the ground's
   WeightedCoefficients sky;           ///< sky faces, then ground directions
   std::vector<double> unit_ground;    ///< per column: a ground whose downward plane gets 1 W m-2
@@ -38,6 +42,8 @@ struct WeatherScatterModel {
   uint64_t scatter_rays = 0, coefficient_rays = 0;
   double trace_seconds = 0.0, response_seconds = 0.0, coefficient_seconds = 0.0;
   std::size_t width() const { return shares.size() * columns.count(); }
+  std::size_t group_width() const { return shares.size() * groups * columns.leaves; }
+  std::size_t traced_width() const { return width() + group_width(); }
 };
 
 /// Resolves the optics on the plant (a scene's layout included), traces the scatter rays
@@ -54,12 +60,22 @@ WeatherScatterModel weather_scatter_model(const PreparedPlant& plant, const std:
 void add_weather_scatter_suns(WeatherScatterModel& model, const PreparedPlant& plant, const std::vector<Vec3>& suns,
                               const FluxOptions& flux);
 
-/// One step's functionals, W, every band side by side (width()): the step's sky moments,
-/// its ground and, with `sun` (an index of a traced sun; SIZE_MAX: none), its beam along
-/// its own direction, each band's share of them. A leaf's two values are held at ≥ 0
-/// (a face's moment can lean a hair behind a side that faces its direction, as in the
-/// direct pass); the scene's energy terms are not, so they balance exactly.
+/// One step's functionals, W, every band side by side (width()), then its groups'
+/// scattered values (group_width()): the step's sky moments, its ground and, with `sun`
+/// (an index of a traced sun; SIZE_MAX: none), its beam along its own direction, each
+/// band's share of them. A leaf's values are held at ≥ 0 (a face's moment can lean a
+/// hair behind a side that faces its direction, as in the direct pass); the scene's
+/// energy terms are not, so they balance exactly.
 std::vector<double> weather_scatter_step(const WeatherScatterModel& model, const StepSky& sky, std::size_t sun);
+
+/// Per band and leaf [b × leaves + i], the standard error of the scattered value (W, or
+/// J for sums) whose groups' values are `group_values` (group_width(), as
+/// weather_scatter_step's tail or their sums over steps): the groups' spread / √G, as
+/// the forward transport's. Zeros without groups.
+std::vector<double> weather_scatter_errors(const WeatherScatterModel& model, const double* group_values);
+/// The same for `bands` bands of `groups` groups (< 2: zeros) of `leaves` leaves.
+std::vector<double> weather_scatter_errors(std::size_t bands, std::size_t groups, std::size_t leaves,
+                                           const double* group_values);
 
 /// |incident − (absorbed by the leaves, other organs, the ground + escaped + in flight)|
 /// / incident of band b in `values` (a step's or the run's sums); 0 without light.
@@ -69,6 +85,7 @@ double weather_scatter_balance_error(const WeatherScatterModel& model, const std
 struct WeatherScatterRun {
   WeatherScatterModel model;         ///< its weights and coefficients released after the run
   std::vector<double> energy_j;      ///< per column of width(): Σ value × step length
+  std::vector<double> group_energy_j;  ///< per group column (group_width()): the same sums
   std::vector<double> worst_step_balance_error;  ///< per band, over the steps
 };
 

@@ -301,8 +301,13 @@ std::vector<std::string> write_score_outputs(const PlantScore& s, const SkySourc
       written.insert(written.end(), views.begin(), views.end());
     }
   }
-  if (s.ground)
-    for (const std::string& f : write_ground_outputs(*s.ground, sky, out.out_dir, out.stem)) written.push_back(f);
+  if (s.ground) {
+    // With the plane in the scattering its albedo was the optics file's, per band.
+    std::vector<BandAlbedo> used;
+    if (s.scatter && s.scatter->ground_grid)
+      for (const BandOptics& b : s.scatter->resolved.bands) used.push_back({b.band, b.ground_albedo});
+    for (const std::string& f : write_ground_outputs(*s.ground, sky, out.out_dir, out.stem, used)) written.push_back(f);
+  }
   const std::string summary = (base / (out.stem + ".summary.json")).string();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_text_atomically(summary, score_summary_json(s, sky, options, seconds, out.stem));

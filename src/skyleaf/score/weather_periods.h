@@ -29,13 +29,17 @@ class WeatherPeriods {
                  WeatherPeriod period);
   void add(const WeatherChunk& chunk);
   /// date|month|year,[days,]leaf_id,name,energy_mj,energy_sun_mj,energy_sky_mj,
-  /// energy_ground_mj,par_mol,dli_mol_m2_d (days: the local days the period's steps touch).
+  /// energy_ground_mj,par_mol,dli_mol_m2_d (days: the local days the period's steps touch);
+  /// with --optics (score.scatter) weather.csv's per-band cells after them
+  /// (scatter_weather_output.h), each the sum of the period's steps.
   std::string csv(const WeatherScore& score) const;
 
  private:
   struct Sums {
     std::vector<double> sun_j, sky_j, ground_j, par_j;
     std::vector<std::string> days;  // the distinct local dates met
+    std::vector<double> scatter_j;  // with --optics: the functionals (WeatherChunk::scatter_w) × step length
+    std::vector<double> group_j;    // and their groups' (WeatherChunk::scatter_group_w)
   };
   const WeatherSeries& weather_;
   const std::vector<std::size_t>& steps_;

@@ -47,11 +47,14 @@ void add_chunk_energies(WeatherScore& out, const WeatherChunk& chunk, const std:
 
 void add_chunk_scatter_energies(WeatherScatterRun& run, const WeatherChunk& chunk) {
   const std::size_t width = run.model.width();
-  SKYLEAF_CHECK(chunk.scatter_w.size() == chunk.count * width && chunk.seconds.size() == chunk.count);
+  SKYLEAF_CHECK(chunk.scatter_w.size() == chunk.count * width && chunk.seconds.size() == chunk.count &&
+                chunk.scatter_group_w.size() == chunk.count * run.model.group_width());
   for (std::size_t s = 0; s < chunk.count; ++s) {
     const std::vector<double> step(chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>(s * width),
                                    chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>((s + 1) * width));
     for (std::size_t f = 0; f < width; ++f) run.energy_j[f] += step[f] * chunk.seconds[s];
+    const std::size_t gw = run.model.group_width();
+    for (std::size_t f = 0; f < gw; ++f) run.group_energy_j[f] += chunk.scatter_group_w[s * gw + f] * chunk.seconds[s];
     for (std::size_t b = 0; b < run.worst_step_balance_error.size(); ++b)
       run.worst_step_balance_error[b] =
           std::max(run.worst_step_balance_error[b], weather_scatter_balance_error(run.model, step, b));
@@ -151,6 +154,7 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     out.scatter->model =
         weather_scatter_model(plant, reported, directions, p, ground_moments, options.flux, *options.scatter);
     out.scatter->energy_j.assign(out.scatter->model.width(), 0.0);
+    out.scatter->group_energy_j.assign(out.scatter->model.group_width(), 0.0);
     out.scatter->worst_step_balance_error.assign(out.scatter->model.shares.size(), 0.0);
   }
   scatter_segments = plant.scene->periodic_segments() - scatter_segments;
@@ -225,12 +229,16 @@ WeatherScore score_weather(const PreparedPlant& plant, const std::vector<uint8_t
     });
     out.sensor_seconds += seconds_since(t0);
     const std::size_t scatter_width = out.scatter ? out.scatter->model.width() : 0;
+    const std::size_t group_width = out.scatter ? out.scatter->model.group_width() : 0;
     chunk.scatter_w.assign(count * scatter_width, 0.0);
+    chunk.scatter_group_w.assign(count * group_width, 0.0);
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t s) {
       StepSky& sky = out.skies[first + s];
       if (out.scatter) {
         const std::vector<double> v = weather_scatter_step(out.scatter->model, sky, sun_of_step[s]);
-        std::copy(v.begin(), v.end(), chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>(s * scatter_width));
+        const auto tail = v.begin() + static_cast<std::ptrdiff_t>(scatter_width);
+        std::copy(v.begin(), tail, chunk.scatter_w.begin() + static_cast<std::ptrdiff_t>(s * scatter_width));
+        std::copy(tail, v.end(), chunk.scatter_group_w.begin() + static_cast<std::ptrdiff_t>(s * group_width));
       }
       for (std::size_t l = 0; l < leaves; ++l) {
         const std::size_t leaf = out.leaves[l].leaf;

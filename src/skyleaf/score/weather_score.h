@@ -53,6 +53,9 @@ struct WeatherChunk {
   /// then the scene's incident, absorbed by other organs and the ground, escaped, in
   /// flight). Empty without.
   std::vector<double> scatter_w;
+  /// With --optics and error groups, per step [s × group_width + f]: each band's groups'
+  /// scattered values per leaf (WeatherScatterModel::group_width), W. Empty without.
+  std::vector<double> scatter_group_w;
 };
 using WeatherChunkSink = std::function<void(const WeatherChunk&)>;
 
