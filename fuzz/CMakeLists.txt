@@ -12,7 +12,8 @@ set(SKYLEAF_READER_SOURCES
   core/error.cpp core/atomic_file.cpp core/number_text.cpp sky/light.cpp sky/lights_io.cpp
   mesh/mesh.cpp mesh/mesh_io.cpp mesh/obj_reader.cpp mesh/ply_reader.cpp mesh/mesh_leaves.cpp
   core/utc_time.cpp core/text_file.cpp weather/epw_reader.cpp
-  core/csv_reader.cpp core/time_zone.cpp sky/solar_position.cpp sky/clear_sky.cpp
+  core/csv_reader.cpp core/time_zone.cpp core/utf8_text.cpp core/name_pattern.cpp
+  sky/solar_position.cpp sky/clear_sky.cpp
   weather/decomposition.cpp weather/csv_weather.cpp
   scene/scene_description.cpp scene/scene_json.cpp scene/scene_csv.cpp scene/instance_table.cpp
   scene/sensor_file.cpp
@@ -29,7 +30,7 @@ target_compile_definitions(skyleaf_readers_fuzz PUBLIC GLM_FORCE_XYZW_ONLY)
 target_compile_options(skyleaf_readers_fuzz PUBLIC -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer-no-link,${SKYLEAF_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
 target_link_libraries(skyleaf_readers_fuzz PUBLIC glm::glm date::date date::date-tz
-  PRIVATE skyleaf_warnings nlohmann_json::nlohmann_json)
+  PRIVATE skyleaf_warnings nlohmann_json::nlohmann_json utf8cpp)
 
 foreach(target obj ply lights epw weather_csv scene instances sensors optics can light opt pattern)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp)
