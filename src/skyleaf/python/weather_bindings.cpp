@@ -186,16 +186,10 @@ nb::dict score_weather_series(const PythonScene& scene, const WeatherArgs& a, co
   }
 
   const std::size_t n = steps.size(), leaves = c.leaves;
-  std::vector<double> time, bounds, ghi, dni, dhi, zenith, azimuth;
+  WeatherStepColumns columns = weather_step_columns(weather, steps);
+  std::vector<double> zenith, azimuth;
   std::vector<int64_t> placement;
   for (std::size_t i = 0; i < n; ++i) {
-    const WeatherStep& step = weather.steps[steps[i]];
-    time.push_back(step.sun_at().unix_seconds);
-    bounds.push_back(step.start.unix_seconds);
-    bounds.push_back(step.end.unix_seconds);
-    ghi.push_back(step.ghi_w_m2);
-    dni.push_back(step.dni_w_m2);
-    dhi.push_back(step.dhi_w_m2);
     const StepSky& k = score.skies[i];
     zenith.push_back(rad_to_deg(k.sun_zenith_rad));
     azimuth.push_back(rad_to_deg(k.sun_azimuth_rad));
@@ -222,11 +216,11 @@ nb::dict score_weather_series(const PythonScene& scene, const WeatherArgs& a, co
     }
   }
   nb::dict d;
-  d["time_s"] = to_numpy(std::move(time));
-  d["time_bounds_s"] = to_numpy(std::move(bounds), {n, 2});
-  d["ghi_w_m2"] = to_numpy(std::move(ghi));
-  d["dni_w_m2"] = to_numpy(std::move(dni));
-  d["dhi_w_m2"] = to_numpy(std::move(dhi));
+  d["time_s"] = to_numpy(std::move(columns.time_s));
+  d["time_bounds_s"] = to_numpy(std::move(columns.bounds_s), {n, 2});
+  d["ghi_w_m2"] = to_numpy(std::move(columns.ghi_w_m2));
+  d["dni_w_m2"] = to_numpy(std::move(columns.dni_w_m2));
+  d["dhi_w_m2"] = to_numpy(std::move(columns.dhi_w_m2));
   d["sun_zenith_deg"] = to_numpy(std::move(zenith));
   d["sun_azimuth_deg"] = to_numpy(std::move(azimuth));
   d["sun_placement"] = to_numpy(std::move(placement));

@@ -18,6 +18,20 @@
 
 namespace skyleaf {
 
+WeatherStepColumns weather_step_columns(const WeatherSeries& weather, const std::vector<std::size_t>& steps) {
+  WeatherStepColumns c;
+  for (std::size_t s : steps) {
+    const WeatherStep& step = weather.steps[s];
+    c.time_s.push_back(step.sun_at().unix_seconds);
+    c.bounds_s.push_back(step.start.unix_seconds);
+    c.bounds_s.push_back(step.end.unix_seconds);
+    c.ghi_w_m2.push_back(step.ghi_w_m2);
+    c.dni_w_m2.push_back(step.dni_w_m2);
+    c.dhi_w_m2.push_back(step.dhi_w_m2);
+  }
+  return c;
+}
+
 namespace {
 
 double duration_s(const WeatherSeries& w, std::size_t step) {
@@ -90,21 +104,12 @@ WeatherSeriesWriter::WeatherSeriesWriter(const std::string& path, const WeatherS
                          u.irradiance, "intercepted flux per one-sided leaf area");
   if (options.scatter) scatter_ = define_scatter_series(f, time, leaf, leaves.size(), *options.scatter);
   f.end_definitions();
-  std::vector<double> tv, tbv, g, n, d;
-  for (std::size_t s : steps) {
-    const WeatherStep& step = w.steps[s];
-    tv.push_back(step.sun_at().unix_seconds);
-    tbv.push_back(step.start.unix_seconds);
-    tbv.push_back(step.end.unix_seconds);
-    g.push_back(step.ghi_w_m2);
-    n.push_back(step.dni_w_m2);
-    d.push_back(step.dhi_w_m2);
-  }
-  f.write_rows(t, 0, steps.size(), tv.data());
-  f.write_rows(tb, 0, steps.size(), tbv.data());
-  f.write_rows(ghi, 0, steps.size(), g.data());
-  f.write_rows(dni, 0, steps.size(), n.data());
-  f.write_rows(dhi, 0, steps.size(), d.data());
+  const WeatherStepColumns columns = weather_step_columns(w, steps);
+  f.write_rows(t, 0, steps.size(), columns.time_s.data());
+  f.write_rows(tb, 0, steps.size(), columns.bounds_s.data());
+  f.write_rows(ghi, 0, steps.size(), columns.ghi_w_m2.data());
+  f.write_rows(dni, 0, steps.size(), columns.dni_w_m2.data());
+  f.write_rows(dhi, 0, steps.size(), columns.dhi_w_m2.data());
   SKYLEAF_CHECK(leaf_ids.size() == leaves.size());
   const std::vector<long long> ids(leaf_ids.begin(), leaf_ids.end());
   for (const LeafFlux& l : leaves) leaf_area_m2_.push_back(l.leaf_area_m2);

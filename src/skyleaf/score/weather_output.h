@@ -45,6 +45,14 @@ class WeatherSeriesWriter {
   std::optional<ScatterSeriesVariables> scatter_;  ///< with --optics
 };
 
+/// Per step of `steps` (indices into weather.steps): the instant its sun stands for,
+/// its [start, end) bounds (2 per step), and its mean GHI, DNI, DHI (W m-2); the time
+/// axis of the NetCDF file and of skyleaf.score_weather().
+struct WeatherStepColumns {
+  std::vector<double> time_s, bounds_s, ghi_w_m2, dni_w_m2, dhi_w_m2;
+};
+WeatherStepColumns weather_step_columns(const WeatherSeries& weather, const std::vector<std::size_t>& steps);
+
 /// OUT/<stem>.weather.csv: (mesh,instance, for a scene) leaf_id,name,triangles,area_m2, the totals over the run in
 /// quantity `q` (energy_mj, energy_sun_mj, energy_sky_mj, energy_ground_mj for
 /// shortwave; par_energy_* for PAR; photons_*_mol for PPFD) and the mean irradiance.
